@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+project(gearpump_fmu VERSION 0.1.0 LANGUAGES C CXX)
+
+# Physics-based gear pump models as FMI 2.0 co-simulation FMUs, and the fmumaster that
+# simulates and checks them. See README.md.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+# Everything may end up inside an FMU shared library.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(GP_FMU_OUTPUT_DIR ${CMAKE_BINARY_DIR}/fmus)
+set(GP_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "shared/ folder beside the repo (test data)")
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+option(GP_BUILD_TESTS "Build the tests and benchmarks" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+find_package(LibXml2 REQUIRED)
+pkg_check_modules(MINIZIP REQUIRED IMPORTED_TARGET minizip)
+
+# SUNDIALS: the static, position-independent Debian archives, so the FMU carries CVODE.
+find_library(SUNDIALS_CVODE_STATIC NAMES libsundials_cvode.a REQUIRED)
+find_library(SUNDIALS_NVECSERIAL_STATIC NAMES libsundials_nvecserial.a REQUIRED)
+find_library(SUNDIALS_SUNMATRIXDENSE_STATIC NAMES libsundials_sunmatrixdense.a REQUIRED)
+find_library(SUNDIALS_SUNLINSOLDENSE_STATIC NAMES libsundials_sunlinsoldense.a REQUIRED)
+add_library(sundials_static INTERFACE)
+target_link_libraries(sundials_static INTERFACE
+  ${SUNDIALS_CVODE_STATIC} ${SUNDIALS_SUNLINSOLDENSE_STATIC}
+  ${SUNDIALS_SUNMATRIXDENSE_STATIC} ${SUNDIALS_NVECSERIAL_STATIC} m)
+
+include(fmu_src/AddFmu.cmake)
+
+# Each part is added when present, so the tree builds while parts are being written.
+foreach(part solvers model_description fmu_src tools)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()
+if(GP_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()

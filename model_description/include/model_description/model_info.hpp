@@ -1,0 +1,70 @@
+// The one source of truth for an FMU's interface: its variable table and metadata.
+// The FMU binary and the build-time description generator both read this table, so
+// modelDescription.xml, the GUID and the runtime value store can never disagree.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gp::md {
+
+enum class ScalarType { Real, Integer, Boolean };
+enum class Causality { parameter, calculatedParameter, input, output, local, independent };
+enum class Variability { constant, fixed, tunable, discrete, continuous };
+enum class Initial { unset, exact, approx, calculated };
+
+// One scalar variable. valueReference is per type (Real VRs and Integer VRs are separate
+// sequences, each 0..n-1 in table order), which keeps the runtime store a plain array.
+struct Variable {
+  std::string name;          // structured name, e.g. "outlet.V_flow"
+  ScalarType type = ScalarType::Real;
+  Causality causality = Causality::local;
+  Variability variability = Variability::continuous;
+  Initial initial = Initial::unset;
+  std::string description;
+  std::string unit;          // SI unit name known to units.hpp ("Pa", "rad/s", ...), empty for none
+  std::string displayUnit;   // preferred display unit ("bar", "rpm", ...), empty for none
+  double start = 0.0;        // Real start, or Integer/Boolean start (0/1) for those types
+  bool hasStart = true;
+  std::optional<double> min;
+  std::optional<double> max;
+  // For outputs: names of the inputs the output depends on directly (feedthrough).
+  // Empty means it depends on none (only on the internal state history).
+  std::vector<std::string> dependsOn;
+  unsigned valueReference = 0;  // assigned by ModelInfo::assignValueReferences()
+};
+
+struct DefaultExperiment {
+  double startTime = 0.0;
+  double stopTime = 1.0;
+  double tolerance = 1e-6;
+  double stepSize = 1e-4;
+};
+
+struct ModelInfo {
+  std::string modelName;
+  std::string modelIdentifier;
+  std::string description;
+  std::string version = "0.1.0";
+  std::string author = "gearpump-fmu project";
+  std::string generationTool = "gearpump-fmu model_description";
+  DefaultExperiment defaultExperiment;
+  std::vector<std::string> logCategories;  // names; descriptions in logCategoryDescriptions
+  std::vector<std::string> logCategoryDescriptions;
+  // Declared co-simulation capabilities (written into <CoSimulation>).
+  bool canHandleVariableCommunicationStepSize = true;
+  bool canInterpolateInputs = false;
+  int maxOutputDerivativeOrder = 0;
+  bool canGetAndSetFMUstate = false;
+  bool canSerializeFMUstate = false;
+  std::vector<Variable> variables;
+
+  // Gives each variable its per-type valueReference in table order. Call once after filling.
+  void assignValueReferences();
+  // Index into variables of the variable with this name, or nullopt.
+  std::optional<std::size_t> indexOf(const std::string& name) const;
+  std::size_t countOf(ScalarType type) const;
+};
+
+}  // namespace gp::md
