@@ -1,0 +1,7 @@
+if(NOT TARGET gp_pump OR NOT TARGET gp_fmi2_layer)
+  return()
+endif()
+# One gp_add_fmu call per FMU of the project.
+gp_add_fmu(MODEL_IDENTIFIER ExternalGearPump
+  SOURCES ExternalGearPump.cpp external_gear_pump_variables.cpp
+  LINK gp_pump)

@@ -1,0 +1,191 @@
+// The ExternalGearPump FMU: binds the variable table to the pump model. The FMI layer
+// (fmu_src/fmi2) drives this class; it never sees an FMI call.
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "fmi2/model.hpp"
+#include "models/external_gear_pump_variables.hpp"
+#include "pump/external_gear_pump.hpp"
+
+namespace gp::models::egp {
+namespace {
+
+using fmi2::ModelError;
+using fmi2::StepDiscarded;
+using fmi2::ValueStore;
+
+class ExternalGearPumpModel final : public fmi2::Model {
+ public:
+  explicit ExternalGearPumpModel(fmi2::ModelContext context)
+      : context_(std::move(context)), info_(describe()), reals_(realParameters()), integers_(integerParameters()) {
+    for (const md::Variable& v : info_.variables) valueReferenceByName_.emplace(v.name, v.valueReference);
+  }
+
+  void calculateParameters(ValueStore& values) override {
+    const pump::ExternalGearPumpParameters p = readParameters(values);
+    writeGeometry(values, geometryOf(p));
+  }
+
+  void exitInitialization(ValueStore& values, double startTime) override {
+    const pump::ExternalGearPumpParameters p = readParameters(values);
+    try {
+      pump_ = std::make_unique<pump::ExternalGearPump>(p);
+    } catch (const std::invalid_argument& e) {
+      throw ModelError(std::string("invalid pump parameters: ") + e.what());
+    }
+    writeGeometry(values, pump_->geometry());
+    pump_->start(startTime, readInputs(values));
+    updateOutputs(values);
+  }
+
+  void updateOutputs(ValueStore& values) override {
+    if (!pump_) return;
+    const pump::PumpInputs u = readInputs(values);
+    const pump::NetworkFlows f = pump_->flows(u);
+    const pump::RevolutionMeans& m = pump_->revolutionMeans();
+    setReal(values, out::inletVolumeFlow, f.inletVolumeFlow);
+    setReal(values, out::outletVolumeFlow, f.outletVolumeFlow);
+    setReal(values, out::inletMassFlow, f.inletMassFlow);
+    setReal(values, out::outletMassFlow, f.outletMassFlow);
+    setReal(values, out::shaftTorque, f.shaftTorque);
+    setReal(values, "shaft.angle", pump_->shaftAngle());
+    setReal(values, "performance.volumetricEfficiency", m.volumetricEfficiency);
+    setReal(values, "performance.hydromechanicalEfficiency", m.hydromechanicalEfficiency);
+    setReal(values, "performance.totalEfficiency", m.totalEfficiency);
+    setReal(values, "performance.meanInletVolumeFlow", m.inletVolumeFlow);
+    setReal(values, "performance.meanOutletVolumeFlow", m.outletVolumeFlow);
+    setReal(values, "performance.meanInletMassFlow", m.inletMassFlow);
+    setReal(values, "performance.meanOutletMassFlow", m.outletMassFlow);
+    setReal(values, "performance.meanTorque", m.shaftTorque);
+    setReal(values, "performance.meanShaftPower", m.shaftPower);
+    setReal(values, "performance.meanHydraulicPower", m.hydraulicPower);
+    values.integers.at(vr("performance.completedRevolutions")) = m.completedRevolutions;
+    setReal(values, "losses.tipLeakage", f.tipLeakage);
+    setReal(values, "losses.lateralLeakage", f.lateralLeakage);
+    setReal(values, "losses.drainLeakage", f.drainLeakage);
+    setReal(values, "losses.meanTipLeakage", m.tipLeakage);
+    setReal(values, "losses.meanLateralLeakage", m.lateralLeakage);
+    setReal(values, "losses.meanDrainLeakage", m.drainLeakage);
+    setReal(values, "losses.tipShearTorque", f.tipShearTorque);
+    setReal(values, "losses.lateralShearTorque", f.lateralShearTorque);
+    setReal(values, "losses.pressureTorque", f.pressureTorque);
+    const pump::NetworkLayout& L = pump_->layout();
+    const auto p = pump_->pressures();
+    setReal(values, "toothSpace.p", p[static_cast<std::size_t>(L.toothSpace(0, 0))]);
+    const double psi = kinematicsPsi();
+    setReal(values, "toothSpace.psi", psi);
+    setReal(values, "toothSpace.V", trackedVolume(psi));
+    setReal(values, "inletChamber.p", p[static_cast<std::size_t>(L.inletChamber())]);
+    setReal(values, "outletChamber.p", p[static_cast<std::size_t>(L.outletChamber())]);
+  }
+
+  void doStep(ValueStore& values, double currentTime, double stepSize) override {
+    const pump::PumpInputs u = readInputs(values);
+    try {
+      pump_->advance(currentTime + stepSize, u);
+    } catch (const solvers::IntegrationFailure& e) {
+      throw StepDiscarded(std::string("the integrator could not complete the step: ") + e.what());
+    }
+    updateOutputs(values);
+  }
+
+ private:
+  std::size_t vr(const std::string& name) const {
+    const auto it = valueReferenceByName_.find(name);
+    if (it == valueReferenceByName_.end()) throw std::logic_error("no variable " + name);
+    return it->second;
+  }
+  void setReal(ValueStore& values, const std::string& name, double value) const { values.reals.at(vr(name)) = value; }
+  double getReal(const ValueStore& values, const std::string& name) const { return values.reals.at(vr(name)); }
+
+  pump::ExternalGearPumpParameters readParameters(const ValueStore& values) const {
+    pump::ExternalGearPumpParameters p;
+    for (const auto& b : reals_) b.field(p) = values.reals.at(b.variable.valueReference);
+    for (const auto& b : integers_) b.field(p) = values.integers.at(b.variable.valueReference);
+    p.gear.teeth2 = p.gear.teeth1;  // the pump's gears are equal
+    p.gear.tipClearance = p.clearance.tip;
+    return p;
+  }
+
+  pump::PumpInputs readInputs(const ValueStore& values) const {
+    pump::PumpInputs u;
+    u.shaftSpeed = getReal(values, "shaft.speed");
+    u.inletPressure = getReal(values, "inlet.p");
+    u.outletPressure = getReal(values, "outlet.p");
+    u.inletTemperature = getReal(values, "inlet.T");
+    u.outletTemperature = getReal(values, "outlet.T");
+    return u;
+  }
+
+  // Geometry for calculated parameters in initialization mode, cached per parameter set.
+  const pump::PumpGeometry& geometryOf(const pump::ExternalGearPumpParameters& p) {
+    std::ostringstream key;
+    key.precision(17);
+    const pump::GearPairParameters& g = p.gear;
+    key << g.teeth1 << ' ' << g.normalModule << ' ' << g.normalPressureAngle << ' ' << g.helixAngle << ' '
+        << g.faceWidth << ' ' << g.profileShift1 << ' ' << g.profileShift2 << ' ' << g.addendumCoefficient << ' '
+        << g.dedendumCoefficient << ' ' << g.centreDistance << ' ' << g.tipClearance << ' ' << g.casingSealStart
+        << ' ' << g.casingSealEnd << ' ' << g.outletGrooveOffset << ' ' << g.inletGrooveOffset << ' '
+        << g.grooveArea << ' ' << g.grooveTransition << ' ' << g.axialSlices << ' ' << g.tableSamples;
+    if (!cachedGeometry_ || key.str() != cachedKey_) {
+      try {
+        cachedGeometry_ = pump::computePumpGeometry(g);
+      } catch (const std::invalid_argument& e) {
+        throw ModelError(std::string("invalid gear geometry: ") + e.what());
+      }
+      cachedKey_ = key.str();
+    }
+    return *cachedGeometry_;
+  }
+
+  void writeGeometry(ValueStore& values, const pump::PumpGeometry& geometry) const {
+    const pump::DerivedGeometry& d = geometry.derived;
+    setReal(values, "geometry.displacement", d.displacement);
+    setReal(values, "geometry.tipRadius", d.tipRadius[0]);
+    setReal(values, "geometry.rootRadius", d.rootRadius[0]);
+    setReal(values, "geometry.pitchRadius", d.pitchRadius[0]);
+    setReal(values, "geometry.baseRadius", d.baseRadius[0]);
+    setReal(values, "geometry.centreDistance", d.centreDistance);
+    setReal(values, "geometry.basePitch", d.basePitch);
+    setReal(values, "geometry.workingPitchRadius", d.workingPitchRadius[0]);
+    setReal(values, "geometry.workingPressureAngle", d.workingPressureAngle);
+    setReal(values, "geometry.contactRatio", d.contactRatio);
+    setReal(values, "geometry.overlapRatio", d.overlapRatio);
+    setReal(values, "geometry.tipLandThickness", d.tipLandThickness[0]);
+  }
+
+  double kinematicsPsi() const {
+    const double twoPi = 2.0 * 3.14159265358979323846;
+    double psi = std::fmod(pump_->geometry().phaseAtZeroShaftAngle[0] + pump_->shaftAngle(), twoPi);
+    return psi < 0 ? psi + twoPi : psi;
+  }
+  double trackedVolume(double psi) const {
+    const auto& v = pump_->geometry().toothSpace[0].volume;
+    const double twoPi = 2.0 * 3.14159265358979323846;
+    const auto k = static_cast<std::size_t>(psi / twoPi * static_cast<double>(v.size())) % v.size();
+    return v[k];
+  }
+
+  fmi2::ModelContext context_;
+  md::ModelInfo info_;
+  std::vector<RealParameterBinding> reals_;
+  std::vector<IntegerParameterBinding> integers_;
+  std::unique_ptr<pump::ExternalGearPump> pump_;
+  std::optional<pump::PumpGeometry> cachedGeometry_;
+  std::string cachedKey_;
+  std::unordered_map<std::string, std::size_t> valueReferenceByName_;
+};
+
+}  // namespace
+}  // namespace gp::models::egp
+
+namespace gp::fmi2 {
+md::ModelInfo describeModel() { return models::egp::describe(); }
+std::unique_ptr<Model> createModel(const ModelContext& context) {
+  return std::make_unique<models::egp::ExternalGearPumpModel>(context);
+}
+}  // namespace gp::fmi2

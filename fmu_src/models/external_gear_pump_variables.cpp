@@ -1,0 +1,227 @@
+#include "models/external_gear_pump_variables.hpp"
+
+#include <numbers>
+
+#include "models/variable_builders.hpp"
+
+namespace gp::models::egp {
+namespace {
+constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kRpm = std::numbers::pi / 30.0;
+using P = ExternalGearPumpParameters;
+}  // namespace
+
+std::vector<RealParameterBinding> realParameters() {
+  const P d{};
+  return {
+      {realParameter("gear.module", d.gear.normalModule, "m", "mm", {0.1e-3, 50e-3}, "Normal module m_n"),
+       [](P& p) -> double& { return p.gear.normalModule; }},
+      {realParameter("gear.faceWidth", d.gear.faceWidth, "m", "mm", {0.5e-3, 0.5}, "Face width b of both gears"),
+       [](P& p) -> double& { return p.gear.faceWidth; }},
+      {realParameter("gear.pressureAngle", d.gear.normalPressureAngle, "rad", "deg", {10 * kDeg, 35 * kDeg},
+                     "Normal pressure angle alpha_n of the basic rack"),
+       [](P& p) -> double& { return p.gear.normalPressureAngle; }},
+      {realParameter("gear.helixAngle", d.gear.helixAngle, "rad", "deg", {0.0, 45 * kDeg},
+                     "Helix angle beta at the pitch circle (0 = spur gears)"),
+       [](P& p) -> double& { return p.gear.helixAngle; }},
+      {realParameter("gear.profileShift1", d.gear.profileShift1, "1", "", {-1.0, 2.0},
+                     "Profile shift coefficient x1 of the drive gear"),
+       [](P& p) -> double& { return p.gear.profileShift1; }},
+      {realParameter("gear.profileShift2", d.gear.profileShift2, "1", "", {-1.0, 2.0},
+                     "Profile shift coefficient x2 of the driven gear"),
+       [](P& p) -> double& { return p.gear.profileShift2; }},
+      {realParameter("gear.addendumCoefficient", d.gear.addendumCoefficient, "1", "", {0.5, 1.5},
+                     "Addendum coefficient h_a*: tip radius r + m (h_a* + x)"),
+       [](P& p) -> double& { return p.gear.addendumCoefficient; }},
+      {realParameter("gear.dedendumCoefficient", d.gear.dedendumCoefficient, "1", "", {0.8, 2.0},
+                     "Dedendum coefficient h_f*: root radius r - m (h_f* - x)"),
+       [](P& p) -> double& { return p.gear.dedendumCoefficient; }},
+      {realParameter("gear.centreDistance", d.gear.centreDistance, "m", "mm", {0.0, 1.0},
+                     "Centre distance a; 0 = zero-backlash distance from the profile shifts"),
+       [](P& p) -> double& { return p.gear.centreDistance; }},
+      {realParameter("clearance.tip", d.clearance.tip, "m", "um", {0.0, 500e-6},
+                     "Radial gap between tooth tips and casing bore (0 = no tip leakage)"),
+       [](P& p) -> double& { return p.clearance.tip; }},
+      {realParameter("clearance.lateral", d.clearance.lateral, "m", "um", {0.0, 500e-6},
+                     "Axial gap on each lateral side of the gears (0 = no lateral or drain leakage)"),
+       [](P& p) -> double& { return p.clearance.lateral; }},
+      {realParameter("casing.sealStartAngle", d.gear.casingSealStart, "rad", "deg", {10 * kDeg, 170 * kDeg},
+                     "Position angle where the casing bore starts to seal the tooth tips"),
+       [](P& p) -> double& { return p.gear.casingSealStart; }},
+      {realParameter("casing.sealEndAngle", d.gear.casingSealEnd, "rad", "deg", {190 * kDeg, 350 * kDeg},
+                     "Position angle where the casing bore stops sealing (opens to the outlet)"),
+       [](P& p) -> double& { return p.gear.casingSealEnd; }},
+      {realParameter("casing.inletVolume", d.casing.inletVolume, "m3", "cm3", {1e-8, 1e-2},
+                     "Volume of the inlet port chamber"),
+       [](P& p) -> double& { return p.casing.inletVolume; }},
+      {realParameter("casing.outletVolume", d.casing.outletVolume, "m3", "cm3", {1e-8, 1e-2},
+                     "Volume of the outlet port chamber"),
+       [](P& p) -> double& { return p.casing.outletVolume; }},
+      {realParameter("casing.inletPortDiameter", d.casing.inletPortDiameter, "m", "mm", {1e-3, 0.2},
+                     "Diameter of the connection from the inlet line into the inlet chamber"),
+       [](P& p) -> double& { return p.casing.inletPortDiameter; }},
+      {realParameter("casing.outletPortDiameter", d.casing.outletPortDiameter, "m", "mm", {1e-3, 0.2},
+                     "Diameter of the connection from the outlet chamber into the outlet line"),
+       [](P& p) -> double& { return p.casing.outletPortDiameter; }},
+      {realParameter("casing.shaftRadius", d.casing.shaftRadius, "m", "mm", {1e-3, 0.2},
+                     "Radius where the lateral gaps end at the shafts (drain leakage path)"),
+       [](P& p) -> double& { return p.casing.shaftRadius; }},
+      {realParameter("groove.outletOffset", d.gear.outletGrooveOffset, "rad", "deg", {-20 * kDeg, 20 * kDeg},
+                     "Outlet relief groove closes this far after the minimum trapped volume (0 = ideal)"),
+       [](P& p) -> double& { return p.gear.outletGrooveOffset; }},
+      {realParameter("groove.inletOffset", d.gear.inletGrooveOffset, "rad", "deg", {-20 * kDeg, 20 * kDeg},
+                     "Inlet relief groove opens this far after the minimum trapped volume (0 = ideal)"),
+       [](P& p) -> double& { return p.gear.inletGrooveOffset; }},
+      {realParameter("groove.area", d.gear.grooveArea, "m2", "mm2", {1e-9, 1e-3},
+                     "Full opening area of a relief groove to a trapped tooth space"),
+       [](P& p) -> double& { return p.gear.grooveArea; }},
+      {realParameter("groove.transition", d.gear.grooveTransition, "rad", "deg", {0.1 * kDeg, 20 * kDeg},
+                     "Angle over which a relief groove opens or closes"),
+       [](P& p) -> double& { return p.gear.grooveTransition; }},
+      {realParameter("fluid.density15C", d.fluid.density15C, "kg/m3", "", {600.0, 1300.0},
+                     "Liquid density at 15 degC and atmospheric pressure"),
+       [](P& p) -> double& { return p.fluid.density15C; }},
+      {realParameter("fluid.thermalExpansion", d.fluid.thermalExpansion, "1/K", "", {0.0, 2e-3},
+                     "Volumetric thermal expansion coefficient alpha_p"),
+       [](P& p) -> double& { return p.fluid.thermalExpansion; }},
+      {realParameter("fluid.bulkModulus40C", d.fluid.bulkModulus40C, "Pa", "bar", {1e8, 5e9},
+                     "Liquid isothermal tangent bulk modulus at 40 degC, atmospheric pressure"),
+       [](P& p) -> double& { return p.fluid.bulkModulus40C; }},
+      {realParameter("fluid.bulkModulusTemperatureCoefficient", d.fluid.bulkModulusTemperatureCoefficient, "1/K",
+                     "", {0.0, 0.05}, "K_0(T) = K_40 exp(-c (T - 40 degC))"),
+       [](P& p) -> double& { return p.fluid.bulkModulusTemperatureCoefficient; }},
+      {realParameter("fluid.bulkModulusPressureSlope", d.fluid.bulkModulusPressureSlope, "1", "", {0.0, 20.0},
+                     "dK/dp of the liquid (Murnaghan)"),
+       [](P& p) -> double& { return p.fluid.bulkModulusPressureSlope; }},
+      {realParameter("fluid.viscosity40C", d.fluid.viscosity40C, "m2/s", "", {1e-6, 1e-2},
+                     "Kinematic viscosity at 40 degC (ISO VG grade, 46e-6 for VG 46)"),
+       [](P& p) -> double& { return p.fluid.viscosity40C; }},
+      {realParameter("fluid.viscosity100C", d.fluid.viscosity100C, "m2/s", "", {0.5e-6, 1e-3},
+                     "Kinematic viscosity at 100 degC (Walther fit through both points)"),
+       [](P& p) -> double& { return p.fluid.viscosity100C; }},
+      {realParameter("fluid.viscosityPressureCoefficient", d.fluid.viscosityPressureCoefficient, "1/Pa", "",
+                     {0.0, 1e-7}, "Barus pressure-viscosity coefficient"),
+       [](P& p) -> double& { return p.fluid.viscosityPressureCoefficient; }},
+      {realParameter("fluid.airFraction", d.fluid.airFraction, "1", "%", {0.0, 0.2},
+                     "Entrained free-air volume fraction at atmospheric pressure"),
+       [](P& p) -> double& { return p.fluid.airFraction; }},
+      {realParameter("fluid.airPolytropicExponent", d.fluid.airPolytropicExponent, "1", "", {1.0, 1.4},
+                     "Polytropic exponent of the entrained air"),
+       [](P& p) -> double& { return p.fluid.airPolytropicExponent; }},
+      {realParameter("fluid.minimumPressure", d.fluid.minimumPressure, "Pa", "bar", {1.0, 1e5},
+                     "Cavitation floor: properties are evaluated no lower than this pressure"),
+       [](P& p) -> double& { return p.fluid.minimumPressure; }},
+      {realParameter("orifice.dischargeCoefficient", d.orifice.dischargeCoefficient, "1", "", {0.1, 1.0},
+                     "Discharge coefficient of every opening, groove and port connection"),
+       [](P& p) -> double& { return p.orifice.dischargeCoefficient; }},
+      {realParameter("orifice.criticalReynolds", d.orifice.criticalReynolds, "1", "", {1.0, 1e4},
+                     "Reynolds number of the laminar-turbulent transition in the orifice law"),
+       [](P& p) -> double& { return p.orifice.criticalReynolds; }},
+      {realParameter("solver.relativeTolerance", d.solver.relativeTolerance, "1", "", {1e-10, 1e-2},
+                     "CVODES relative tolerance"),
+       [](P& p) -> double& { return p.solver.relativeTolerance; }},
+      {realParameter("solver.absoluteTolerancePressure", d.solver.absoluteTolerancePressure, "Pa", "", {1e-6, 1e5},
+                     "CVODES absolute tolerance of every pressure"),
+       [](P& p) -> double& { return p.solver.absoluteTolerancePressure; }},
+      {realParameter("solver.maxStep", d.solver.maximumStep, "s", "ms", {0.0, 1.0},
+                     "Largest internal step (0 = no limit)"),
+       [](P& p) -> double& { return p.solver.maximumStep; }},
+  };
+}
+
+std::vector<IntegerParameterBinding> integerParameters() {
+  const P d{};
+  return {
+      {integerParameter("gear.teeth", d.gear.teeth1, {6, 40}, "Number of teeth z of each gear"),
+       [](P& p) -> int& { return p.gear.teeth1; }},
+      {integerParameter("model.axialSlices", d.gear.axialSlices, {1, 200},
+                        "Axial slices of the face width (helical gears need several)"),
+       [](P& p) -> int& { return p.gear.axialSlices; }},
+      {integerParameter("model.tableSamples", d.gear.tableSamples, {360, 36000},
+                        "Samples per revolution of the geometry angle tables"),
+       [](P& p) -> int& { return p.gear.tableSamples; }},
+  };
+}
+
+md::ModelInfo describe() {
+  md::ModelInfo info;
+  info.modelName = "ExternalGearPump";
+  info.modelIdentifier = "ExternalGearPump";
+  info.description =
+      "Involute external gear pump (spur or helical), lumped-parameter model of every tooth-space volume "
+      "(paper 002 / HYGESim): ports, relief grooves, tip, lateral and drain leakage, shaft torque.";
+  info.defaultExperiment = {0.0, 0.1, 1e-5, 1e-4};
+  info.canHandleVariableCommunicationStepSize = true;
+  const pump::PumpInputs u{};
+  using V = std::vector<std::string>;
+  auto& vars = info.variables;
+  vars.push_back(realInput("shaft.speed", u.shaftSpeed, "rad/s", "rpm", {-1e4, 1e4},
+                           "Drive shaft speed (positive pumps from inlet to outlet)"));
+  vars.push_back(realInput("inlet.p", u.inletPressure, "Pa", "bar", {0.0, 1e8}, "Absolute pressure at the inlet port"));
+  vars.push_back(realInput("outlet.p", u.outletPressure, "Pa", "bar", {0.0, 1e8}, "Absolute pressure at the outlet port"));
+  vars.push_back(realInput("inlet.T", u.inletTemperature, "K", "degC", {233.15, 473.15},
+                           "Temperature of fluid entering through the inlet (isothermal model: of all fluid)"));
+  vars.push_back(realInput("outlet.T", u.outletTemperature, "K", "degC", {233.15, 473.15},
+                           "Temperature of fluid entering through the outlet (backflow)"));
+  vars.push_back(realOutput(out::inletVolumeFlow, "m3/s", "L/min", V{"inlet.p", "inlet.T"},
+                            "Volume flow into the pump at the inlet, at inlet line density"));
+  vars.push_back(realOutput(out::outletVolumeFlow, "m3/s", "L/min", V{"outlet.p", "inlet.T"},
+                            "Volume flow out of the pump at the outlet, at outlet chamber density"));
+  vars.push_back(realOutput(out::inletMassFlow, "kg/s", "", V{"inlet.p", "inlet.T"}, "Mass flow into the pump at the inlet"));
+  vars.push_back(realOutput(out::outletMassFlow, "kg/s", "", V{"outlet.p", "inlet.T"}, "Mass flow out of the pump at the outlet"));
+  vars.push_back(realOutput(out::shaftTorque, "N.m", "", V{"shaft.speed", "inlet.T"},
+                            "Torque the drive must supply (pressure moments and viscous shear)"));
+  vars.push_back(realOutput("shaft.angle", "rad", "deg", V{}, "Drive shaft angle since the start"));
+  vars.push_back(realOutput("performance.volumetricEfficiency", "1", "%", V{},
+                            "Delivered volume over displacement, last complete revolution"));
+  vars.push_back(realOutput("performance.hydromechanicalEfficiency", "1", "%", V{},
+                            "Total over volumetric efficiency, last complete revolution"));
+  vars.push_back(realOutput("performance.totalEfficiency", "1", "%", V{},
+                            "Hydraulic work (p_out - p_in) V_out over shaft work, last complete revolution"));
+  vars.push_back(realOutput("performance.meanInletVolumeFlow", "m3/s", "L/min", V{}, "Mean inlet volume flow, last revolution"));
+  vars.push_back(realOutput("performance.meanOutletVolumeFlow", "m3/s", "L/min", V{}, "Mean outlet volume flow, last revolution"));
+  vars.push_back(realOutput("performance.meanInletMassFlow", "kg/s", "", V{}, "Mean inlet mass flow, last revolution"));
+  vars.push_back(realOutput("performance.meanOutletMassFlow", "kg/s", "", V{}, "Mean outlet mass flow, last revolution"));
+  vars.push_back(realOutput("performance.meanTorque", "N.m", "", V{}, "Mean shaft torque, last revolution"));
+  vars.push_back(realOutput("performance.meanShaftPower", "W", "kW", V{}, "Mean shaft power, last revolution"));
+  vars.push_back(realOutput("performance.meanHydraulicPower", "W", "kW", V{}, "Mean hydraulic power, last revolution"));
+  vars.push_back(integerOutput("performance.completedRevolutions",
+                               "Revolutions completed; the performance means are valid from 1"));
+  vars.push_back(realOutput("losses.tipLeakage", "m3/s", "L/min", V{"shaft.speed", "inlet.T"},
+                            "Backward flow summed over all tooth tips (instantaneous)"));
+  vars.push_back(realOutput("losses.lateralLeakage", "m3/s", "L/min", V{"shaft.speed", "inlet.T"},
+                            "Backward flow summed across all lateral tooth faces (instantaneous)"));
+  vars.push_back(realOutput("losses.drainLeakage", "m3/s", "L/min", V{"inlet.T"},
+                            "Flow from the tooth spaces through the lateral gaps to the shafts and inlet"));
+  vars.push_back(realOutput("losses.meanTipLeakage", "m3/s", "L/min", V{}, "Tip leakage, mean over the last revolution"));
+  vars.push_back(realOutput("losses.meanLateralLeakage", "m3/s", "L/min", V{}, "Lateral leakage, mean over the last revolution"));
+  vars.push_back(realOutput("losses.meanDrainLeakage", "m3/s", "L/min", V{}, "Drain leakage, mean over the last revolution"));
+  vars.push_back(realOutput("losses.tipShearTorque", "N.m", "", V{"shaft.speed", "inlet.T"},
+                            "Torque lost to viscous shear at the tooth tips"));
+  vars.push_back(realOutput("losses.lateralShearTorque", "N.m", "", V{"shaft.speed", "inlet.T"},
+                            "Torque lost to viscous shear in the lateral gaps"));
+  vars.push_back(realOutput("losses.pressureTorque", "N.m", "", V{}, "Torque from the tooth-space pressures alone"));
+  vars.push_back(realOutput("toothSpace.p", "Pa", "bar", V{}, "Pressure in the tracked tooth space (drive gear, TSV 0)"));
+  vars.push_back(realOutput("toothSpace.psi", "rad", "deg", V{}, "Position angle of the tracked tooth space"));
+  vars.push_back(realOutput("toothSpace.V", "m3", "cm3", V{}, "Volume of the tracked tooth space"));
+  vars.push_back(realOutput("inletChamber.p", "Pa", "bar", V{}, "Pressure in the inlet port chamber"));
+  vars.push_back(realOutput("outletChamber.p", "Pa", "bar", V{}, "Pressure in the outlet port chamber"));
+  for (auto& b : realParameters()) vars.push_back(b.variable);
+  for (auto& b : integerParameters()) vars.push_back(b.variable);
+  vars.push_back(calculatedParameter("geometry.displacement", "m3", "cm3", "Displacement per revolution, from the TSV tables"));
+  vars.push_back(calculatedParameter("geometry.tipRadius", "m", "mm", "Tip radius r_a"));
+  vars.push_back(calculatedParameter("geometry.rootRadius", "m", "mm", "Root radius r_f"));
+  vars.push_back(calculatedParameter("geometry.pitchRadius", "m", "mm", "Reference pitch radius r"));
+  vars.push_back(calculatedParameter("geometry.baseRadius", "m", "mm", "Base radius r_b"));
+  vars.push_back(calculatedParameter("geometry.centreDistance", "m", "mm", "Centre distance a"));
+  vars.push_back(calculatedParameter("geometry.basePitch", "m", "mm", "Transverse base pitch p_b"));
+  vars.push_back(calculatedParameter("geometry.workingPitchRadius", "m", "mm", "Working pitch radius r_w"));
+  vars.push_back(calculatedParameter("geometry.workingPressureAngle", "rad", "deg", "Working pressure angle alpha_w"));
+  vars.push_back(calculatedParameter("geometry.contactRatio", "1", "", "Transverse contact ratio eps_alpha"));
+  vars.push_back(calculatedParameter("geometry.overlapRatio", "1", "", "Overlap ratio eps_beta (helical)"));
+  vars.push_back(calculatedParameter("geometry.tipLandThickness", "m", "mm", "Arc length of the tooth tip land"));
+  info.assignValueReferences();
+  return info;
+}
+
+}  // namespace gp::models::egp

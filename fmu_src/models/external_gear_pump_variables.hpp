@@ -1,0 +1,39 @@
+// The ExternalGearPump FMU's variable table: names, units, ranges and defaults. The
+// defaults are read from the C++ parameter structs, so the description, the binary and
+// the model can never disagree. Variable names are a contract with users: keep them.
+#pragma once
+
+#include <vector>
+
+#include "model_description/model_info.hpp"
+#include "pump/pump_parameters.hpp"
+
+namespace gp::models::egp {
+
+using pump::ExternalGearPumpParameters;
+
+// A Real parameter row and the field of the parameter struct it sets.
+struct RealParameterBinding {
+  md::Variable variable;
+  double& (*field)(ExternalGearPumpParameters&);
+};
+struct IntegerParameterBinding {
+  md::Variable variable;
+  int& (*field)(ExternalGearPumpParameters&);
+};
+
+std::vector<RealParameterBinding> realParameters();
+std::vector<IntegerParameterBinding> integerParameters();
+
+// Output names, in table order (the model writes them by looking up these names once).
+namespace out {
+inline constexpr const char* inletVolumeFlow = "inlet.V_flow";
+inline constexpr const char* outletVolumeFlow = "outlet.V_flow";
+inline constexpr const char* inletMassFlow = "inlet.m_flow";
+inline constexpr const char* outletMassFlow = "outlet.m_flow";
+inline constexpr const char* shaftTorque = "shaft.torque";
+}  // namespace out
+
+md::ModelInfo describe();
+
+}  // namespace gp::models::egp

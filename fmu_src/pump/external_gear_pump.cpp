@@ -1,0 +1,124 @@
+#include "pump/external_gear_pump.hpp"
+
+#include <cmath>
+
+namespace gp::pump {
+
+ExternalGearPump::ExternalGearPump(const ExternalGearPumpParameters& parameters)
+    : parameters_(parameters),
+      geometry_(computePumpGeometry([&] {
+        GearPairParameters g = parameters.gear;
+        g.tipClearance = parameters.clearance.tip;
+        return g;
+      }())),
+      kinematics_(geometry_) {
+  network_ = std::make_unique<FluidNetwork>(parameters_, geometry_, kinematics_);
+  const int n = network_->layout().size();
+  solvers::IntegratorOptions options;
+  options.relativeTolerance = parameters_.solver.relativeTolerance;
+  options.absoluteTolerances.assign(static_cast<std::size_t>(n), parameters_.solver.absoluteTolerancePressure);
+  options.maximumStep = parameters_.solver.maximumStep;
+  // Quadratures are checked relative to their own growth; a tiny absolute floor.
+  options.quadratureRelativeTolerance = 0.1 * parameters_.solver.relativeTolerance;
+  options.quadratureAbsoluteTolerance = 1e-14;
+  scratchRates_.resize(static_cast<std::size_t>(n));
+  integrator_ = std::make_unique<solvers::StiffIntegrator>(
+      static_cast<std::size_t>(n), static_cast<std::size_t>(quadratureCount),
+      [this](double t, std::span<const double> y, std::span<double> ydot, std::span<double> qdot) {
+        rightHandSide(t, y, ydot, qdot);
+      },
+      options);
+}
+
+void ExternalGearPump::rightHandSide(double t, std::span<const double> y, std::span<double> ydot,
+                                     std::span<double> qdot) {
+  const double theta = stepStartAngle_ + stepInputs_.shaftSpeed * (t - stepStartTime_);
+  NetworkFlows& f = scratchFlows_;
+  network_->evaluate(theta, stepInputs_, y, ydot, f);
+  if (qdot.empty()) return;
+  qdot[qInletMass] = f.inletMassFlow;
+  qdot[qOutletMass] = f.outletMassFlow;
+  qdot[qInletVolume] = f.inletVolumeFlow;
+  qdot[qOutletVolume] = f.outletVolumeFlow;
+  qdot[qShaftWork] = f.shaftTorque * stepInputs_.shaftSpeed;
+  qdot[qHydraulicWork] = (stepInputs_.outletPressure - stepInputs_.inletPressure) * f.outletVolumeFlow;
+  qdot[qTorqueTime] = f.shaftTorque;
+  qdot[qTipLeakage] = f.tipLeakage;
+  qdot[qLateralLeakage] = f.lateralLeakage;
+  qdot[qDrainLeakage] = f.drainLeakage;
+}
+
+std::array<double, quadratureCount> ExternalGearPump::quadratureValues() const {
+  std::array<double, quadratureCount> q{};
+  const auto values = integrator_->quadratures();
+  std::copy(values.begin(), values.end(), q.begin());
+  return q;
+}
+
+void ExternalGearPump::start(double t0, const PumpInputs& inputs) {
+  stepInputs_ = inputs;
+  time_ = stepStartTime_ = t0;
+  shaftAngle_ = stepStartAngle_ = 0.0;
+  const std::vector<double> p0 = network_->initialPressures(0.0, inputs);
+  const std::array<double, quadratureCount> q0{};
+  integrator_->restart(t0, p0, q0);
+  tracker_.setDirection(inputs.shaftSpeed);
+  tracker_.start(t0, 0.0, q0);
+}
+
+void ExternalGearPump::integrateTo(double t) {
+  integrator_->advanceTo(t);
+  shaftAngle_ = stepStartAngle_ + stepInputs_.shaftSpeed * (t - stepStartTime_);
+  time_ = t;
+}
+
+void ExternalGearPump::advance(double tEnd, const PumpInputs& inputs) {
+  if (!(tEnd > time_)) return;
+  const std::vector<double> savedState(integrator_->state().begin(), integrator_->state().end());
+  const std::array<double, quadratureCount> savedQ = quadratureValues();
+  const double savedTime = time_, savedAngle = shaftAngle_;
+  const RevolutionTracker savedTracker = tracker_;
+  const PumpInputs savedInputs = stepInputs_;
+  const double savedStepStartTime = stepStartTime_, savedStepStartAngle = stepStartAngle_;
+  const bool inputsChanged = inputs.shaftSpeed != stepInputs_.shaftSpeed ||
+                             inputs.inletPressure != stepInputs_.inletPressure ||
+                             inputs.outletPressure != stepInputs_.outletPressure ||
+                             inputs.inletTemperature != stepInputs_.inletTemperature ||
+                             inputs.outletTemperature != stepInputs_.outletTemperature;
+  try {
+    stepInputs_ = inputs;
+    stepStartTime_ = time_;
+    stepStartAngle_ = shaftAngle_;
+    // Inputs are piecewise constant: a change is a discontinuity of the right-hand side, so
+    // restart the multistep history there rather than let the error test discover it.
+    if (inputsChanged) integrator_->restart(time_, savedState, savedQ);
+    tracker_.setDirection(inputs.shaftSpeed);
+    // Stop exactly where a revolution completes, so its means are exact.
+    const double omega = inputs.shaftSpeed;
+    while (omega != 0.0) {
+      const double tBoundary = stepStartTime_ + (tracker_.nextBoundary() - stepStartAngle_) / omega;
+      if (!(tBoundary < tEnd) || !(tBoundary > time_)) break;
+      integrateTo(tBoundary);
+      tracker_.complete(tBoundary, quadratureValues(), geometry_.derived.displacement);
+    }
+    integrateTo(tEnd);
+  } catch (...) {
+    time_ = savedTime;
+    shaftAngle_ = savedAngle;
+    tracker_ = savedTracker;
+    stepInputs_ = savedInputs;
+    stepStartTime_ = savedStepStartTime;
+    stepStartAngle_ = savedStepStartAngle;
+    integrator_->restart(savedTime, savedState, savedQ);
+    throw;
+  }
+}
+
+NetworkFlows ExternalGearPump::flows(const PumpInputs& inputs) const {
+  NetworkFlows f;
+  std::vector<double> rates(static_cast<std::size_t>(network_->layout().size()));
+  network_->evaluate(shaftAngle_, inputs, integrator_->state(), rates, f);
+  return f;
+}
+
+}  // namespace gp::pump

@@ -1,0 +1,60 @@
+// Mass flow laws of the hydraulic resistors between control volumes. Each returns the mass
+// flow from side "a" to side "b" (kg/s) and is smooth in the pressure difference.
+#pragma once
+
+#include <cmath>
+#include <numbers>
+
+#include "solvers/smooth_functions.hpp"
+
+namespace gp::pump {
+
+// Turbulent orifice, paper 002 Eq. (4) / paper 000 Eq. (3.2):
+//   m = sign(dp) C_d rho A sqrt(2 |dp| / rho),
+// regularised below the transition pressure p_cr (PHYSICS.md "Flow connections") so the law
+// is laminar-like and differentiable at dp = 0.
+inline double orificeMassFlow(double dischargeCoefficient, double area, double density, double pa, double pb,
+                              double transitionPressure) {
+  if (area <= 0.0) return 0.0;
+  return dischargeCoefficient * area * std::sqrt(2.0 * density) *
+         solvers::regularisedSignedSqrt(pa - pb, transitionPressure);
+}
+
+// Transition pressure of an orifice of this area from a critical Reynolds number
+// Re = C_d d_h sqrt(2 dp / rho) / nu with d_h = sqrt(4 A / pi).
+inline double orificeTransitionPressure(double area, double dischargeCoefficient, double density,
+                                        double kinematicViscosity, double criticalReynolds) {
+  const double hydraulicDiameter = std::sqrt(4.0 * std::max(area, 1e-12) / std::numbers::pi);
+  const double velocity = criticalReynolds * kinematicViscosity / (dischargeCoefficient * hydraulicDiameter);
+  return 0.5 * density * velocity * velocity;
+}
+
+// Couette-Poiseuille flow through a plane gap, paper 002 Eq. (5):
+//   m = rho w [ h^3 (pa - pb) / (12 mu L) + v h / 2 ],
+// w gap width, h height, L length in the flow direction, v the velocity of the moving wall
+// relative to the other wall, positive from a towards b.
+inline double couettePoiseuilleMassFlow(double density, double viscosity, double width, double height,
+                                        double length, double pa, double pb, double wallVelocity) {
+  if (height <= 0.0 || width <= 0.0) return 0.0;
+  return density * width *
+         (height * height * height * (pa - pb) / (12.0 * viscosity * length) + 0.5 * wallVelocity * height);
+}
+
+// Radial Poiseuille flow through a flat annular sector of opening angle phi between radii
+// rInner < rOuter (pa acting at rOuter, pb at rInner): m = rho phi h^3 (pa - pb) / (12 mu ln(ro/ri)).
+inline double radialGapMassFlow(double density, double viscosity, double sectorAngle, double height,
+                                double rInner, double rOuter, double pa, double pb) {
+  if (height <= 0.0 || rOuter <= rInner) return 0.0;
+  return density * sectorAngle * height * height * height * (pa - pb) /
+         (12.0 * viscosity * std::log(rOuter / rInner));
+}
+
+// Shear stress on the moving wall of a Couette-Poiseuille gap (PHYSICS.md, paper 002
+// Eq. 9-17): tau = mu v / h + h dp / (2 L), dp the pressure drop along the motion.
+inline double gapWallShearStress(double viscosity, double wallVelocity, double height, double pressureDrop,
+                                 double length) {
+  if (height <= 0.0) return 0.0;
+  return viscosity * wallVelocity / height + height * pressureDrop / (2.0 * length);
+}
+
+}  // namespace gp::pump

@@ -1,0 +1,201 @@
+#include "pump/fluid_network.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "pump/fluid/control_volume.hpp"
+#include "pump/fluid/flow_laws.hpp"
+
+namespace gp::pump {
+namespace {
+constexpr double kPi = std::numbers::pi;
+double circleArea(double diameter) { return 0.25 * kPi * diameter * diameter; }
+}  // namespace
+
+FluidNetwork::FluidNetwork(const ExternalGearPumpParameters& parameters, const PumpGeometry& geometry,
+                           const ToothSpaceKinematics& kinematics)
+    : parameters_(parameters), geometry_(geometry), kinematics_(kinematics), fluid_(parameters.fluid) {
+  layout_.teeth1 = kinematics.teeth(0);
+  layout_.teeth2 = kinematics.teeth(1);
+  inletPortArea_ = circleArea(parameters.casing.inletPortDiameter);
+  outletPortArea_ = circleArea(parameters.casing.outletPortDiameter);
+  const DerivedGeometry& d = geometry.derived;
+  for (int g = 0; g < 2; ++g) {
+    const double rs = parameters.casing.shaftRadius;
+    const double rf = d.rootRadius[g];
+    const double ra = d.tipRadius[g];
+    if (!(rs < rf)) throw std::invalid_argument("casing.shaftRadius must be smaller than the root radius");
+    // Solid face: the full annulus from the shaft to the root circle, and the teeth, which
+    // fill about half of the ring between root and tip (the tooth spaces carry a deep
+    // fluid layer and no appreciable shear).
+    lateralFaceInertia_[g] = 0.5 * kPi * (std::pow(rf, 4) - std::pow(rs, 4)) +
+                             0.5 * 0.5 * kPi * (std::pow(ra, 4) - std::pow(rf, 4));
+  }
+  state_.resize(static_cast<std::size_t>(layout_.size()));
+  samples_.resize(static_cast<std::size_t>(layout_.teeth1 + layout_.teeth2));
+}
+
+double FluidNetwork::orifice(double area, double rhoMean, double nuMean, double pa, double pb) const {
+  if (area <= 0.0) return 0.0;
+  const OrificeParameters& o = parameters_.orifice;
+  const double pcr = orificeTransitionPressure(area, o.dischargeCoefficient, rhoMean, nuMean, o.criticalReynolds);
+  return orificeMassFlow(o.dischargeCoefficient, area, rhoMean, pa, pb, pcr);
+}
+
+void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<const double> p,
+                            std::span<double> dpdt, NetworkFlows& out) const {
+  const NetworkLayout& L = layout_;
+  const DerivedGeometry& d = geometry_.derived;
+  const double temperature = in.inletTemperature;  // isothermal model: one temperature
+  const double b = geometry_.parameters.faceWidth;
+  const double hTip = parameters_.clearance.tip;
+  const double hLat = parameters_.clearance.lateral;
+  const double rs = parameters_.casing.shaftRadius;
+
+  for (int k = 0; k < L.size(); ++k) state_[k] = fluid_.at(p[k], temperature);
+  std::vector<double>::size_type idx = 0;
+  for (int g = 0; g < 2; ++g)
+    for (int i = 0; i < kinematics_.teeth(g); ++i)
+      samples_[idx++] = kinematics_.sample(g, kinematics_.positionAngle(g, i, shaftAngle));
+
+  // Net mass inflow of each control volume; the volume change term is added below.
+  std::fill(dpdt.begin(), dpdt.end(), 0.0);
+  out = NetworkFlows{};
+  auto connectOrifice = [&](int a, int c, double area) {
+    const double rho = 0.5 * (state_[a].density + state_[c].density);
+    const double nu = 0.5 * (state_[a].kinematicViscosity + state_[c].kinematicViscosity);
+    const double m = orifice(area, rho, nu, p[a], p[c]);
+    dpdt[a] -= m;
+    dpdt[c] += m;
+  };
+
+  double pressureMoment[2] = {0.0, 0.0};  // on each gear, in its own rotation sense
+  double shearTorqueAtDrive[2] = {0.0, 0.0};  // tip, lateral
+  double virtualWorkTorque = 0.0;
+  for (int g = 0; g < 2; ++g) {
+    const int z = kinematics_.teeth(g);
+    const double ratio = kinematics_.angleRatio(g);
+    const double omega = in.shaftSpeed * ratio;  // rad/s of this gear
+    const double ra = d.tipRadius[g];
+    const double rf = d.rootRadius[g];
+    for (int i = 0; i < z; ++i) {
+      const int k = L.toothSpace(g, i);
+      const int ahead = L.toothSpace(g, (i + 1) % z);
+      const ToothSpaceSample& s = samples_[static_cast<std::size_t>(k)];
+
+      connectOrifice(k, L.inletChamber(), s.inletArea);
+      connectOrifice(k, L.outletChamber(), s.outletArea);
+
+      const double rho = 0.5 * (state_[k].density + state_[ahead].density);
+      const double mu = 0.5 * (state_[k].dynamicViscosity + state_[ahead].dynamicViscosity);
+      // Tooth tip leading this TSV, paper 002 Eq. (5): relative to the tooth the casing
+      // moves backwards, so Couette and Poiseuille terms both carry fluid from the TSV ahead.
+      const double sealWidth = b * s.leadingTipSealFraction;
+      const double tipLand = d.tipLandThickness[g];
+      const double tipSpeed = omega * ra;
+      const double mTip = couettePoiseuilleMassFlow(rho, mu, sealWidth, hTip, tipLand, p[ahead], p[k], tipSpeed);
+      dpdt[ahead] -= mTip;
+      dpdt[k] += mTip;
+      out.tipLeakage += mTip / rho;
+      const double tauTip = gapWallShearStress(mu, tipSpeed, hTip, p[ahead] - p[k], tipLand);
+      shearTorqueAtDrive[0] += tauTip * sealWidth * tipLand * ra * ratio;
+
+      // Lateral gaps (two sides) across the same tooth: Poiseuille over the tooth height
+      // along the mean tooth thickness, Couette from the face speed omega r integrated
+      // from r_f to r_a.
+      if (hLat > 0.0) {
+        const double poiseuille = hLat * hLat * hLat * (p[ahead] - p[k]) * (ra - rf) /
+                                  (12.0 * mu * d.meanToothThickness[g]);
+        const double couette = 0.25 * omega * hLat * (ra * ra - rf * rf);
+        const double mLat = 2.0 * rho * (poiseuille + couette);
+        dpdt[ahead] -= mLat;
+        dpdt[k] += mLat;
+        out.lateralLeakage += mLat / rho;
+        // Drain: radial flow through both lateral gaps from the root circle to the shaft,
+        // which the internal drain returns to the inlet (paper 002 Fig. 2b).
+        const int drain = L.inletChamber();
+        const double rhoD = 0.5 * (state_[k].density + state_[drain].density);
+        const double muD = 0.5 * (state_[k].dynamicViscosity + state_[drain].dynamicViscosity);
+        const double mDrain = 2.0 * radialGapMassFlow(rhoD, muD, 2.0 * kPi / z, hLat, rs, rf, p[k], p[drain]);
+        dpdt[k] -= mDrain;
+        dpdt[drain] += mDrain;
+        out.drainLeakage += mDrain / rhoD;
+      }
+
+      pressureMoment[g] += p[k] * s.momentOnOwnGear;
+      pressureMoment[1 - g] += p[k] * s.momentOnOtherGear;
+      virtualWorkTorque -= p[k] * s.dVolume_dPsi * ratio;
+    }
+    if (hLat > 0.0) {
+      const double muFace = state_[L.inletChamber()].dynamicViscosity;
+      shearTorqueAtDrive[1] += 2.0 * muFace * omega * lateralFaceInertia_[g] / hLat * ratio;
+    }
+  }
+
+  // Port connections to the lines.
+  const FluidState lineIn = fluid_.at(in.inletPressure, temperature);
+  const FluidState lineOut = fluid_.at(in.outletPressure, temperature);
+  {
+    const int c = L.inletChamber();
+    const double rho = 0.5 * (lineIn.density + state_[c].density);
+    const double nu = 0.5 * (lineIn.kinematicViscosity + state_[c].kinematicViscosity);
+    out.inletMassFlow = orifice(inletPortArea_, rho, nu, in.inletPressure, p[c]);
+    dpdt[c] += out.inletMassFlow;
+    out.inletVolumeFlow = out.inletMassFlow / lineIn.density;
+  }
+  {
+    const int c = L.outletChamber();
+    const double rho = 0.5 * (lineOut.density + state_[c].density);
+    const double nu = 0.5 * (lineOut.kinematicViscosity + state_[c].kinematicViscosity);
+    out.outletMassFlow = orifice(outletPortArea_, rho, nu, p[c], in.outletPressure);
+    dpdt[c] -= out.outletMassFlow;
+    out.outletVolumeFlow = out.outletMassFlow / state_[c].density;
+  }
+
+  // Pressure build-up, paper 000 Eq. (3.1): dp/dt = K / (rho V) (sum m_in - rho dV/dt).
+  for (int k = 0; k < L.size(); ++k) {
+    double volume = 0.0;
+    double volumeRate = 0.0;
+    if (k == L.inletChamber()) {
+      volume = parameters_.casing.inletVolume;
+    } else if (k == L.outletChamber()) {
+      volume = parameters_.casing.outletVolume;
+    } else {
+      const ToothSpaceSample& s = samples_[static_cast<std::size_t>(k)];
+      const int g = k < L.teeth1 ? 0 : 1;
+      volume = s.volume;
+      volumeRate = s.dVolume_dPsi * in.shaftSpeed * kinematics_.angleRatio(g);
+    }
+    dpdt[k] = pressureRate(state_[k], volume, volumeRate, dpdt[k]);
+  }
+
+  // Torque at the drive shaft: the drive gear's own pressure moment plus the driven gear's,
+  // which reaches the drive through the mesh scaled by omega2/omega1 = z1/z2.
+  out.pressureTorque = -(pressureMoment[0] + kinematics_.angleRatio(1) * pressureMoment[1]);
+  out.tipShearTorque = shearTorqueAtDrive[0];
+  out.lateralShearTorque = shearTorqueAtDrive[1];
+  out.shaftTorque = out.pressureTorque + out.tipShearTorque + out.lateralShearTorque;
+  out.virtualWorkPressureTorque = virtualWorkTorque;
+}
+
+std::vector<double> FluidNetwork::initialPressures(double shaftAngle, const PumpInputs& in) const {
+  std::vector<double> p(static_cast<std::size_t>(layout_.size()), in.inletPressure);
+  const double start = geometry_.parameters.casingSealStart;
+  const double end = geometry_.parameters.casingSealEnd;
+  for (int g = 0; g < 2; ++g) {
+    for (int i = 0; i < kinematics_.teeth(g); ++i) {
+      const double psi = kinematics_.positionAngle(g, i, shaftAngle);
+      double fraction = 0.0;  // 0 = inlet side, 1 = outlet side
+      if (psi >= end) fraction = 1.0;
+      else if (psi > start) fraction = (psi - start) / (end - start);
+      p[static_cast<std::size_t>(layout_.toothSpace(g, i))] =
+          in.inletPressure + fraction * (in.outletPressure - in.inletPressure);
+    }
+  }
+  p[static_cast<std::size_t>(layout_.inletChamber())] = in.inletPressure;
+  p[static_cast<std::size_t>(layout_.outletChamber())] = in.outletPressure;
+  return p;
+}
+
+}  // namespace gp::pump

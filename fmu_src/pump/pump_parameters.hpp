@@ -1,0 +1,52 @@
+// Every parameter of the external gear pump model, grouped as in the FMU's variable names
+// (gear.*, clearance.*, casing.*, fluid.*, orifice.*, solver.*). Lengths in m, angles in rad.
+#pragma once
+
+#include "pump/fluid/fluid_properties.hpp"
+#include "pump/geometry/gear_pair.hpp"
+
+namespace gp::pump {
+
+struct ClearanceParameters {
+  double tip = 30.8e-6;      // radial tooth tip - casing gap (paper 002 Table 3, unit 6 effective gap)
+  double lateral = 12.0e-6;  // axial gap on each lateral side of each gear
+};
+
+struct CasingParameters {
+  double inletVolume = 2.0e-6;          // inlet port chamber volume, m3
+  double outletVolume = 2.0e-6;         // outlet port chamber volume, m3
+  double inletPortDiameter = 12.0e-3;   // connection of the inlet chamber to the inlet line
+  double outletPortDiameter = 10.0e-3;  // connection of the outlet chamber to the outlet line
+  double shaftRadius = 7.0e-3;          // radius where the lateral gap ends at the shaft / bearing bore
+};
+
+struct OrificeParameters {
+  double dischargeCoefficient = 0.7;  // C_d of every TSV opening, groove and port connection
+  double criticalReynolds = 50.0;     // laminar-turbulent transition of the orifice law
+};
+
+struct SolverParameters {
+  double relativeTolerance = 1e-5;
+  double absoluteTolerancePressure = 10.0;  // Pa
+  double maximumStep = 0.0;                 // s; 0 = no limit
+};
+
+struct ExternalGearPumpParameters {
+  GearPairParameters gear;
+  ClearanceParameters clearance;
+  CasingParameters casing;
+  FluidParameters fluid;
+  OrificeParameters orifice;
+  SolverParameters solver;
+};
+
+// Boundary conditions imposed by the circuit, SI units, absolute pressures.
+struct PumpInputs {
+  double shaftSpeed = 209.43951023931953;  // rad/s (2000 rpm)
+  double inletPressure = 1.0e5;
+  double outletPressure = 101.0e5;
+  double inletTemperature = 323.15;
+  double outletTemperature = 323.15;
+};
+
+}  // namespace gp::pump

@@ -1,0 +1,48 @@
+#include "pump/revolution_means.hpp"
+
+#include <cmath>
+
+namespace gp::pump {
+
+void RevolutionTracker::start(double time, double shaftAngle, const std::array<double, quadratureCount>& q) {
+  boundaryAngle_ = shaftAngle;
+  boundaryTime_ = time;
+  boundaryQ_ = q;
+  means_ = RevolutionMeans{};
+}
+
+void RevolutionTracker::setDirection(double shaftSpeed) {
+  const double d = shaftSpeed < 0 ? -1.0 : 1.0;
+  if (d != direction_) direction_ = d;  // a reversal restarts the count from the current boundary
+}
+
+void RevolutionTracker::complete(double time, const std::array<double, quadratureCount>& q,
+                                 double displacement) {
+  const double dt = time - boundaryTime_;
+  auto mean = [&](int i) { return (q[i] - boundaryQ_[i]) / dt; };
+  RevolutionMeans m;
+  m.completedRevolutions = means_.completedRevolutions + 1;
+  m.inletMassFlow = mean(qInletMass);
+  m.outletMassFlow = mean(qOutletMass);
+  m.inletVolumeFlow = mean(qInletVolume);
+  m.outletVolumeFlow = mean(qOutletVolume);
+  m.shaftTorque = mean(qTorqueTime);
+  m.shaftPower = mean(qShaftWork);
+  m.hydraulicPower = mean(qHydraulicWork);
+  m.tipLeakage = mean(qTipLeakage);
+  m.lateralLeakage = mean(qLateralLeakage);
+  m.drainLeakage = mean(qDrainLeakage);
+  // One revolution displaces D in the direction of rotation.
+  const double deliveredVolume = direction_ * (q[qOutletVolume] - boundaryQ_[qOutletVolume]);
+  m.volumetricEfficiency = deliveredVolume / displacement;
+  const double shaftWork = q[qShaftWork] - boundaryQ_[qShaftWork];
+  const double hydraulicWork = q[qHydraulicWork] - boundaryQ_[qHydraulicWork];
+  m.totalEfficiency = std::abs(shaftWork) > 0 ? hydraulicWork / shaftWork : 0.0;
+  m.hydromechanicalEfficiency = m.volumetricEfficiency != 0 ? m.totalEfficiency / m.volumetricEfficiency : 0.0;
+  means_ = m;
+  boundaryAngle_ += direction_ * kTwoPi;
+  boundaryTime_ = time;
+  boundaryQ_ = q;
+}
+
+}  // namespace gp::pump

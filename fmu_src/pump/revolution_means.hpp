@@ -1,0 +1,62 @@
+// Means over the last complete shaft revolution, from the integrated (quadrature) port
+// flows and powers: efficiencies that are exact over whole revolutions, whatever the
+// communication step.
+#pragma once
+
+#include <array>
+
+namespace gp::pump {
+
+// Quadratures integrated with the state (indices into the quadrature vector).
+enum Quadrature : int {
+  qInletMass,
+  qOutletMass,
+  qInletVolume,
+  qOutletVolume,
+  qShaftWork,       // integral of torque * omega
+  qHydraulicWork,   // integral of (p_out - p_in) * outlet volume flow
+  qTorqueTime,      // integral of torque
+  qTipLeakage,
+  qLateralLeakage,
+  qDrainLeakage,
+  quadratureCount
+};
+
+struct RevolutionMeans {
+  int completedRevolutions = 0;
+  double inletMassFlow = 0;    // kg/s
+  double outletMassFlow = 0;
+  double inletVolumeFlow = 0;  // m3/s
+  double outletVolumeFlow = 0;
+  double shaftTorque = 0;      // N.m
+  double shaftPower = 0;       // W
+  double hydraulicPower = 0;   // W
+  double tipLeakage = 0;       // m3/s
+  double lateralLeakage = 0;
+  double drainLeakage = 0;
+  double volumetricEfficiency = 0;       // delivered volume / displacement
+  double hydromechanicalEfficiency = 0;  // total / volumetric
+  double totalEfficiency = 0;            // hydraulic work / shaft work
+};
+
+class RevolutionTracker {
+ public:
+  void start(double time, double shaftAngle, const std::array<double, quadratureCount>& q);
+  // Angle at which the next revolution completes.
+  double nextBoundary() const { return boundaryAngle_ + direction_ * kTwoPi; }
+  // Record a completed revolution at this time with the quadratures there.
+  void complete(double time, const std::array<double, quadratureCount>& q, double displacement);
+  // Speed sign: revolutions are counted in the direction of rotation.
+  void setDirection(double shaftSpeed);
+  const RevolutionMeans& means() const { return means_; }
+
+ private:
+  static constexpr double kTwoPi = 6.283185307179586;
+  double boundaryAngle_ = 0;
+  double boundaryTime_ = 0;
+  double direction_ = 1.0;
+  std::array<double, quadratureCount> boundaryQ_{};
+  RevolutionMeans means_;
+};
+
+}  // namespace gp::pump

@@ -1,0 +1,54 @@
+// Kinematics stage of the right-hand side: shaft angle -> the geometry of every tooth-space
+// volume (TSV) of both gears, interpolated smoothly from the preprocessor's angle tables.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "pump/geometry/angle_table.hpp"
+#include "pump/geometry/tooth_space_tables.hpp"
+
+namespace gp::pump {
+
+// The geometry of one TSV at one instant (per unit pressure for the loads).
+struct ToothSpaceSample {
+  double psi = 0;                 // position angle of the TSV centre line, rad in [0, 2 pi)
+  double volume = 0;              // m3
+  double dVolume_dPsi = 0;        // m3/rad
+  double inletArea = 0;           // direct opening plus inlet groove, m2
+  double outletArea = 0;          // direct opening plus outlet groove, m2
+  double leadingTipSealFraction = 0;
+  double momentOnOwnGear = 0;     // N.m/Pa
+  double momentOnOtherGear = 0;   // N.m/Pa
+  std::array<double, 2> forceOnOwnGear{};    // N/Pa
+  std::array<double, 2> forceOnOtherGear{};  // N/Pa
+};
+
+class ToothSpaceKinematics {
+ public:
+  explicit ToothSpaceKinematics(const PumpGeometry& geometry);
+
+  int teeth(int gear) const { return teeth_[gear]; }
+  // psi of TSV i of gear g at drive shaft angle theta (rad): gear 2 turns z1/z2 as fast.
+  double positionAngle(int gear, int toothSpace, double shaftAngle) const;
+  // Rate of psi per unit shaft angle: 1 for the drive gear, z1/z2 for the driven gear.
+  double angleRatio(int gear) const { return gear == 0 ? 1.0 : ratio_; }
+  ToothSpaceSample sample(int gear, double psi) const;
+
+ private:
+  struct GearTables {
+    PeriodicTable volume;
+    PeriodicTable inletArea;
+    PeriodicTable outletArea;
+    PeriodicTable tipSeal;
+    PeriodicTable momentOwn;
+    PeriodicTable momentOther;
+    PeriodicTable forceOwnX, forceOwnY, forceOtherX, forceOtherY;
+  };
+  std::array<int, 2> teeth_{};
+  double ratio_ = 1.0;
+  std::array<double, 2> phase_{};
+  std::vector<GearTables> tables_;  // [0] drive, [1] driven
+};
+
+}  // namespace gp::pump

@@ -1,0 +1,4 @@
+# Numerics with no pump knowledge: the CVODES wrapper and smooth switch functions.
+add_library(gp_solvers STATIC src/stiff_integrator.cpp)
+target_include_directories(gp_solvers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(gp_solvers PUBLIC sundials_static)

@@ -1,0 +1,195 @@
+#include "solvers/stiff_integrator.hpp"
+
+#include <cvodes/cvodes.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+namespace gp::solvers {
+namespace {
+
+// RAII owners for the SUNDIALS handles; each deleter is the library's own destroy call.
+struct ContextDeleter {
+  void operator()(_SUNContext* c) const {
+    SUNContext ctx = c;
+    SUNContext_Free(&ctx);
+  }
+};
+struct VectorDeleter {
+  void operator()(_generic_N_Vector* v) const { N_VDestroy(v); }
+};
+struct MatrixDeleter {
+  void operator()(_generic_SUNMatrix* m) const { SUNMatDestroy(m); }
+};
+struct LinearSolverDeleter {
+  void operator()(_generic_SUNLinearSolver* s) const { SUNLinSolFree(s); }
+};
+struct CvodeDeleter {
+  void operator()(void* mem) const { CVodeFree(&mem); }
+};
+
+using ContextPtr = std::unique_ptr<_SUNContext, ContextDeleter>;
+using VectorPtr = std::unique_ptr<_generic_N_Vector, VectorDeleter>;
+using MatrixPtr = std::unique_ptr<_generic_SUNMatrix, MatrixDeleter>;
+using LinearSolverPtr = std::unique_ptr<_generic_SUNLinearSolver, LinearSolverDeleter>;
+using CvodePtr = std::unique_ptr<void, CvodeDeleter>;
+
+}  // namespace
+
+struct StiffIntegrator::Impl {
+  std::size_t n;
+  std::size_t nq;
+  RightHandSide rhs;
+  IntegratorOptions options;
+  ContextPtr context;
+  VectorPtr y;
+  VectorPtr q;
+  VectorPtr absTol;
+  MatrixPtr jacobian;
+  LinearSolverPtr linearSolver;
+  CvodePtr cvode;
+  double t = 0.0;
+  std::string lastError;
+  std::vector<double> scratchQuadrature;  // quadrature rates from a state-rhs call (discarded)
+  std::vector<double> scratchState;       // state rates from a quadrature-rhs call (discarded)
+
+  static int stateRhs(sunrealtype time, N_Vector yv, N_Vector ydot, void* data) {
+    auto* self = static_cast<Impl*>(data);
+    return self->evaluate(time, yv, N_VGetArrayPointer(ydot), self->n, self->scratchQuadrature.data(),
+                          self->nq);
+  }
+  static int quadratureRhs(sunrealtype time, N_Vector yv, N_Vector qdot, void* data) {
+    auto* self = static_cast<Impl*>(data);
+    return self->evaluate(time, yv, self->scratchState.data(), self->n, N_VGetArrayPointer(qdot), self->nq);
+  }
+  int evaluate(double time, N_Vector yv, double* ydot, std::size_t ny, double* qdot, std::size_t nqd) {
+    try {
+      rhs(time, std::span<const double>(N_VGetArrayPointer(yv), n), std::span<double>(ydot, ny),
+          std::span<double>(qdot, nqd));
+      return 0;
+    } catch (const std::exception& e) {
+      lastError = e.what();
+      return -1;  // unrecoverable: CVODES stops and reports CV_RHSFUNC_FAIL
+    }
+  }
+  static void errorHandler(int, const char* module, const char* function, char* msg, void* data) {
+    // CVODES would print to stderr; an FMU must not, so keep the text for the exception.
+    auto* self = static_cast<Impl*>(data);
+    self->lastError = std::string(module) + "/" + function + ": " + msg;
+  }
+  void check(int flag, const char* what) const {
+    if (flag < 0) throw IntegrationFailure(std::string(what) + " failed (" + std::to_string(flag) + ")");
+  }
+};
+
+StiffIntegrator::StiffIntegrator(std::size_t stateSize, std::size_t quadratureSize, RightHandSide rhs,
+                                 IntegratorOptions options)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& s = *impl_;
+  s.n = stateSize;
+  s.nq = quadratureSize;
+  s.rhs = std::move(rhs);
+  s.options = std::move(options);
+  s.scratchQuadrature.resize(s.nq);
+  s.scratchState.resize(s.n);
+  SUNContext ctx = nullptr;
+  if (SUNContext_Create(nullptr, &ctx) != 0) throw IntegrationFailure("SUNContext_Create failed");
+  s.context.reset(ctx);
+  const auto len = static_cast<sunindextype>(s.n);
+  s.y.reset(N_VNew_Serial(len, ctx));
+  s.absTol.reset(N_VNew_Serial(len, ctx));
+  if (!s.y || !s.absTol) throw IntegrationFailure("N_VNew_Serial failed");
+  N_VConst(0.0, s.y.get());
+  double* tol = N_VGetArrayPointer(s.absTol.get());
+  for (std::size_t i = 0; i < s.n; ++i)
+    tol[i] = s.options.absoluteTolerances.empty() ? 1e-8 : s.options.absoluteTolerances.at(i);
+  if (s.nq > 0) {
+    s.q.reset(N_VNew_Serial(static_cast<sunindextype>(s.nq), ctx));
+    N_VConst(0.0, s.q.get());
+  }
+  s.cvode.reset(CVodeCreate(CV_BDF, ctx));
+  if (!s.cvode) throw IntegrationFailure("CVodeCreate failed");
+  void* mem = s.cvode.get();
+  s.check(CVodeSetErrHandlerFn(mem, &Impl::errorHandler, &s), "CVodeSetErrHandlerFn");
+  s.check(CVodeInit(mem, &Impl::stateRhs, 0.0, s.y.get()), "CVodeInit");
+  s.check(CVodeSetUserData(mem, &s), "CVodeSetUserData");
+  s.check(CVodeSVtolerances(mem, s.options.relativeTolerance, s.absTol.get()), "CVodeSVtolerances");
+  s.jacobian.reset(SUNDenseMatrix(len, len, ctx));
+  s.linearSolver.reset(SUNLinSol_Dense(s.y.get(), s.jacobian.get(), ctx));
+  if (!s.jacobian || !s.linearSolver) throw IntegrationFailure("dense linear solver allocation failed");
+  // Dense Jacobian by CVODES' own difference quotients: n right-hand sides per evaluation,
+  // reused over many steps; exact enough for Newton on these small systems.
+  s.check(CVodeSetLinearSolver(mem, s.linearSolver.get(), s.jacobian.get()), "CVodeSetLinearSolver");
+  s.check(CVodeSetMaxNumSteps(mem, s.options.maximumStepsPerCall), "CVodeSetMaxNumSteps");
+  s.check(CVodeSetMaxOrd(mem, s.options.maximumOrder), "CVodeSetMaxOrd");
+  if (s.options.maximumStep > 0) s.check(CVodeSetMaxStep(mem, s.options.maximumStep), "CVodeSetMaxStep");
+  if (s.nq > 0) {
+    s.check(CVodeQuadInit(mem, &Impl::quadratureRhs, s.q.get()), "CVodeQuadInit");
+    s.check(CVodeQuadSStolerances(mem, s.options.quadratureRelativeTolerance,
+                                  s.options.quadratureAbsoluteTolerance),
+            "CVodeQuadSStolerances");
+    s.check(CVodeSetQuadErrCon(mem, SUNTRUE), "CVodeSetQuadErrCon");
+  }
+}
+
+StiffIntegrator::~StiffIntegrator() = default;
+
+void StiffIntegrator::restart(double t0, std::span<const double> y0, std::span<const double> q0) {
+  Impl& s = *impl_;
+  if (y0.size() != s.n || q0.size() != s.nq) throw std::invalid_argument("restart: wrong vector sizes");
+  std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(s.y.get()));
+  s.check(CVodeReInit(s.cvode.get(), t0, s.y.get()), "CVodeReInit");
+  if (s.nq > 0) {
+    std::copy(q0.begin(), q0.end(), N_VGetArrayPointer(s.q.get()));
+    s.check(CVodeQuadReInit(s.cvode.get(), s.q.get()), "CVodeQuadReInit");
+  }
+  s.t = t0;
+}
+
+void StiffIntegrator::advanceTo(double tEnd) {
+  Impl& s = *impl_;
+  if (!(tEnd > s.t)) return;
+  s.lastError.clear();
+  void* mem = s.cvode.get();
+  s.check(CVodeSetStopTime(mem, tEnd), "CVodeSetStopTime");
+  sunrealtype reached = s.t;
+  const int flag = CVode(mem, tEnd, s.y.get(), &reached, CV_NORMAL);
+  if (flag < 0) {
+    throw IntegrationFailure("CVODES failed at t = " + std::to_string(reached) + " s (flag " +
+                             std::to_string(flag) + "): " + s.lastError);
+  }
+  s.t = tEnd;  // CV_TSTOP_RETURN: reached == tEnd exactly
+  if (s.nq > 0) {
+    sunrealtype tq = 0;
+    s.check(CVodeGetQuad(mem, &tq, s.q.get()), "CVodeGetQuad");
+  }
+}
+
+double StiffIntegrator::time() const { return impl_->t; }
+
+std::span<const double> StiffIntegrator::state() const {
+  return {N_VGetArrayPointer(impl_->y.get()), impl_->n};
+}
+
+std::span<const double> StiffIntegrator::quadratures() const {
+  if (impl_->nq == 0) return {};
+  return {N_VGetArrayPointer(impl_->q.get()), impl_->nq};
+}
+
+IntegratorStatistics StiffIntegrator::statistics() const {
+  IntegratorStatistics st;
+  void* mem = impl_->cvode.get();
+  CVodeGetNumSteps(mem, &st.steps);
+  CVodeGetNumRhsEvals(mem, &st.rhsEvaluations);
+  CVodeGetNumJacEvals(mem, &st.jacobianEvaluations);
+  CVodeGetNumNonlinSolvConvFails(mem, &st.nonlinearConvergenceFailures);
+  CVodeGetNumErrTestFails(mem, &st.errorTestFailures);
+  return st;
+}
+
+}  // namespace gp::solvers

@@ -1,0 +1,5 @@
+# Unit tests of the numerics and the fluid stage, independent of geometry and FMI.
+add_executable(unit_tests test_stiff_integrator.cpp test_fluid_properties.cpp test_flow_laws.cpp
+  test_closed_chamber.cpp)
+target_link_libraries(unit_tests PRIVATE gp_solvers gp_pump_fluid GTest::gtest_main)
+gtest_discover_tests(unit_tests)

@@ -1,0 +1,57 @@
+// CVODES wrapper: a stiff linear problem with a closed-form solution and a quadrature.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "solvers/stiff_integrator.hpp"
+
+using gp::solvers::IntegratorOptions;
+using gp::solvers::StiffIntegrator;
+
+namespace {
+// y' = -lambda (y - cos t) - sin t has the solution y = cos t + (y0 - 1) exp(-lambda t);
+// with lambda = 1e6 it is as stiff as a tooth-space pressure. q' = y integrates to
+// sin t + (y0 - 1)(1 - exp(-lambda t)) / lambda.
+constexpr double kLambda = 1e6;
+double exact(double t, double y0) { return std::cos(t) + (y0 - 1.0) * std::exp(-kLambda * t); }
+double exactIntegral(double t, double y0) {
+  return std::sin(t) + (y0 - 1.0) * (1.0 - std::exp(-kLambda * t)) / kLambda;
+}
+}  // namespace
+
+TEST(StiffIntegrator, StiffLinearProblemMatchesClosedForm) {
+  IntegratorOptions o;
+  o.relativeTolerance = 1e-8;
+  o.absoluteTolerances = {1e-10};
+  o.quadratureRelativeTolerance = 1e-9;
+  o.quadratureAbsoluteTolerance = 1e-12;
+  StiffIntegrator integrator(1, 1, [](double t, auto y, auto ydot, auto q) {
+    ydot[0] = -kLambda * (y[0] - std::cos(t)) - std::sin(t);
+    if (!q.empty()) q[0] = y[0];
+  }, o);
+  const double y0 = 3.0;
+  const std::vector<double> yInit{y0}, qInit{0.0};
+  integrator.restart(0.0, yInit, qInit);
+  for (double t : {1e-7, 1e-5, 1e-3, 0.1, 1.0, 2.0}) {
+    integrator.advanceTo(t);
+    EXPECT_DOUBLE_EQ(integrator.time(), t);
+    EXPECT_NEAR(integrator.state()[0], exact(t, y0), 1e-6 * std::abs(exact(t, y0)) + 1e-8) << "t = " << t;
+    EXPECT_NEAR(integrator.quadratures()[0], exactIntegral(t, y0), 1e-6) << "t = " << t;
+  }
+  // Stiffness handled by BDF: an explicit method would need ~lambda * 2 s = 2e6 steps.
+  EXPECT_LT(integrator.statistics().steps, 2000);
+}
+
+TEST(StiffIntegrator, RightHandSideFailureIsReportedNotFatal) {
+  StiffIntegrator integrator(1, 0, [](double t, auto, auto ydot, auto) {
+    if (t > 0.5) throw std::runtime_error("model refused the state");
+    ydot[0] = 1.0;
+  }, IntegratorOptions{});
+  const std::vector<double> y0{0.0};
+  integrator.restart(0.0, y0, {});
+  EXPECT_THROW(integrator.advanceTo(1.0), gp::solvers::IntegrationFailure);
+  // Usable again after a restart.
+  integrator.restart(0.0, y0, {});
+  integrator.advanceTo(0.25);
+  EXPECT_NEAR(integrator.state()[0], 0.25, 1e-6);
+}
