@@ -23,6 +23,10 @@ class ExternalGearPumpModel final : public fmi2::Model {
   explicit ExternalGearPumpModel(fmi2::ModelContext context)
       : context_(std::move(context)), info_(describe()), reals_(realParameters()), integers_(integerParameters()) {
     for (const md::Variable& v : info_.variables) valueReferenceByName_.emplace(v.name, v.valueReference);
+    // The binding rows come from a fresh table: give them the value references of the
+    // described one.
+    for (auto& b : reals_) b.variable.valueReference = static_cast<unsigned>(vr(b.variable.name));
+    for (auto& b : integers_) b.variable.valueReference = static_cast<unsigned>(vr(b.variable.name));
   }
 
   void calculateParameters(ValueStore& values) override {

@@ -18,6 +18,8 @@ ExternalGearPump::ExternalGearPump(const ExternalGearPumpParameters& parameters)
   options.relativeTolerance = parameters_.solver.relativeTolerance;
   options.absoluteTolerances.assign(static_cast<std::size_t>(n), parameters_.solver.absoluteTolerancePressure);
   options.maximumStep = parameters_.solver.maximumStep;
+  options.jacobianEvaluationInterval = parameters_.solver.jacobianInterval;
+  options.linearSolverSetupInterval = parameters_.solver.setupInterval;
   // Quadratures are checked relative to their own growth; a tiny absolute floor.
   options.quadratureRelativeTolerance = 0.1 * parameters_.solver.relativeTolerance;
   options.quadratureAbsoluteTolerance = 1e-14;
@@ -27,7 +29,11 @@ ExternalGearPump::ExternalGearPump(const ExternalGearPumpParameters& parameters)
       [this](double t, std::span<const double> y, std::span<double> ydot, std::span<double> qdot) {
         rightHandSide(t, y, ydot, qdot);
       },
-      options);
+      options,
+      [this](double t, std::span<const double> y, solvers::JacobianView jacobian) {
+        const double theta = stepStartAngle_ + stepInputs_.shaftSpeed * (t - stepStartTime_);
+        network_->evaluate(theta, stepInputs_, y, scratchRates_, scratchFlows_, &jacobian);
+      });
 }
 
 void ExternalGearPump::rightHandSide(double t, std::span<const double> y, std::span<double> ydot,

@@ -37,6 +37,7 @@ class ExternalGearPump {
   double shaftAngle() const { return shaftAngle_; }
   std::span<const double> pressures() const { return integrator_->state(); }
   solvers::IntegratorStatistics statistics() const { return integrator_->statistics(); }
+  const solvers::StiffIntegrator& integrator() const { return *integrator_; }
 
  private:
   void rightHandSide(double t, std::span<const double> y, std::span<double> ydot, std::span<double> qdot);

@@ -36,15 +36,13 @@ FluidNetwork::FluidNetwork(const ExternalGearPumpParameters& parameters, const P
   samples_.resize(static_cast<std::size_t>(layout_.teeth1 + layout_.teeth2));
 }
 
-double FluidNetwork::orifice(double area, double rhoMean, double nuMean, double pa, double pb) const {
-  if (area <= 0.0) return 0.0;
+double FluidNetwork::transitionPressure(double area, double rhoMean, double nuMean) const {
   const OrificeParameters& o = parameters_.orifice;
-  const double pcr = orificeTransitionPressure(area, o.dischargeCoefficient, rhoMean, nuMean, o.criticalReynolds);
-  return orificeMassFlow(o.dischargeCoefficient, area, rhoMean, pa, pb, pcr);
+  return orificeTransitionPressure(area, o.dischargeCoefficient, rhoMean, nuMean, o.criticalReynolds);
 }
 
 void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<const double> p,
-                            std::span<double> dpdt, NetworkFlows& out) const {
+                            std::span<double> dpdt, NetworkFlows& out, solvers::JacobianView* jac) const {
   const NetworkLayout& L = layout_;
   const DerivedGeometry& d = geometry_.derived;
   const double temperature = in.inletTemperature;  // isothermal model: one temperature
@@ -62,12 +60,26 @@ void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<c
   // Net mass inflow of each control volume; the volume change term is added below.
   std::fill(dpdt.begin(), dpdt.end(), 0.0);
   out = NetworkFlows{};
-  auto connectOrifice = [&](int a, int c, double area) {
-    const double rho = 0.5 * (state_[a].density + state_[c].density);
-    const double nu = 0.5 * (state_[a].kinematicViscosity + state_[c].kinematicViscosity);
-    const double m = orifice(area, rho, nu, p[a], p[c]);
+  const double cd = parameters_.orifice.dischargeCoefficient;
+  // A connection carrying m from a to c with conductance G = dm/d(pa - pc): net inflows
+  // and, for the Jacobian, d(net inflow)/dp (scaled to d(dp/dt)/dp at the end).
+  auto transfer = [&](int a, int c, double m, double conductance) {
     dpdt[a] -= m;
     dpdt[c] += m;
+    if (jac) {
+      (*jac)(a, a) -= conductance;
+      (*jac)(a, c) += conductance;
+      (*jac)(c, a) += conductance;
+      (*jac)(c, c) -= conductance;
+    }
+  };
+  auto connectOrifice = [&](int a, int c, double area) {
+    if (area <= 0.0) return;
+    const double rho = 0.5 * (state_[a].density + state_[c].density);
+    const double nu = 0.5 * (state_[a].kinematicViscosity + state_[c].kinematicViscosity);
+    const double pcr = transitionPressure(area, rho, nu);
+    transfer(a, c, orificeMassFlow(cd, area, rho, p[a], p[c], pcr),
+             jac ? orificeConductance(cd, area, rho, p[a], p[c], pcr) : 0.0);
   };
 
   double pressureMoment[2] = {0.0, 0.0};  // on each gear, in its own rotation sense
@@ -95,8 +107,8 @@ void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<c
       const double tipLand = d.tipLandThickness[g];
       const double tipSpeed = omega * ra;
       const double mTip = couettePoiseuilleMassFlow(rho, mu, sealWidth, hTip, tipLand, p[ahead], p[k], tipSpeed);
-      dpdt[ahead] -= mTip;
-      dpdt[k] += mTip;
+      const double gTip = hTip > 0 ? rho * sealWidth * hTip * hTip * hTip / (12.0 * mu * tipLand) : 0.0;
+      transfer(ahead, k, mTip, gTip);
       out.tipLeakage += mTip / rho;
       const double tauTip = gapWallShearStress(mu, tipSpeed, hTip, p[ahead] - p[k], tipLand);
       shearTorqueAtDrive[0] += tauTip * sealWidth * tipLand * ra * ratio;
@@ -109,8 +121,8 @@ void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<c
                                   (12.0 * mu * d.meanToothThickness[g]);
         const double couette = 0.25 * omega * hLat * (ra * ra - rf * rf);
         const double mLat = 2.0 * rho * (poiseuille + couette);
-        dpdt[ahead] -= mLat;
-        dpdt[k] += mLat;
+        const double gLat = 2.0 * rho * hLat * hLat * hLat * (ra - rf) / (12.0 * mu * d.meanToothThickness[g]);
+        transfer(ahead, k, mLat, gLat);
         out.lateralLeakage += mLat / rho;
         // Drain: radial flow through both lateral gaps from the root circle to the shaft,
         // which the internal drain returns to the inlet (paper 002 Fig. 2b).
@@ -118,8 +130,8 @@ void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<c
         const double rhoD = 0.5 * (state_[k].density + state_[drain].density);
         const double muD = 0.5 * (state_[k].dynamicViscosity + state_[drain].dynamicViscosity);
         const double mDrain = 2.0 * radialGapMassFlow(rhoD, muD, 2.0 * kPi / z, hLat, rs, rf, p[k], p[drain]);
-        dpdt[k] -= mDrain;
-        dpdt[drain] += mDrain;
+        const double gDrain = 2.0 * radialGapMassFlow(rhoD, muD, 2.0 * kPi / z, hLat, rs, rf, 1.0, 0.0);
+        transfer(k, drain, mDrain, gDrain);
         out.drainLeakage += mDrain / rhoD;
       }
 
@@ -140,16 +152,20 @@ void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<c
     const int c = L.inletChamber();
     const double rho = 0.5 * (lineIn.density + state_[c].density);
     const double nu = 0.5 * (lineIn.kinematicViscosity + state_[c].kinematicViscosity);
-    out.inletMassFlow = orifice(inletPortArea_, rho, nu, in.inletPressure, p[c]);
+    const double pcr = transitionPressure(inletPortArea_, rho, nu);
+    out.inletMassFlow = orificeMassFlow(cd, inletPortArea_, rho, in.inletPressure, p[c], pcr);
     dpdt[c] += out.inletMassFlow;
+    if (jac) (*jac)(c, c) -= orificeConductance(cd, inletPortArea_, rho, in.inletPressure, p[c], pcr);
     out.inletVolumeFlow = out.inletMassFlow / lineIn.density;
   }
   {
     const int c = L.outletChamber();
     const double rho = 0.5 * (lineOut.density + state_[c].density);
     const double nu = 0.5 * (lineOut.kinematicViscosity + state_[c].kinematicViscosity);
-    out.outletMassFlow = orifice(outletPortArea_, rho, nu, p[c], in.outletPressure);
+    const double pcr = transitionPressure(outletPortArea_, rho, nu);
+    out.outletMassFlow = orificeMassFlow(cd, outletPortArea_, rho, p[c], in.outletPressure, pcr);
     dpdt[c] -= out.outletMassFlow;
+    if (jac) (*jac)(c, c) -= orificeConductance(cd, outletPortArea_, rho, p[c], in.outletPressure, pcr);
     out.outletVolumeFlow = out.outletMassFlow / state_[c].density;
   }
 
@@ -167,7 +183,19 @@ void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<c
       volume = s.volume;
       volumeRate = s.dVolume_dPsi * in.shaftSpeed * kinematics_.angleRatio(g);
     }
-    dpdt[k] = pressureRate(state_[k], volume, volumeRate, dpdt[k]);
+    const double netInflow = dpdt[k];
+    dpdt[k] = pressureRate(state_[k], volume, volumeRate, netInflow);
+    if (jac) {
+      // Row k so far holds d(net inflow)/dp; scale by K/(rho V) and add the pressure
+      // dependence of K/rho and rho (d rho/dp = rho/K) in the balance.
+      const double scale = state_[k].bulkModulus / (state_[k].density * volume);
+      for (int j = 0; j < L.size(); ++j) (*jac)(k, j) *= scale;
+      const double dp = 1e-6 * std::abs(p[k]) + 1.0;
+      const FluidState shifted = fluid_.at(p[k] + dp, temperature);
+      const double dScale = (shifted.bulkModulus / shifted.density - state_[k].bulkModulus / state_[k].density) /
+                            (dp * volume);
+      (*jac)(k, k) += dScale * (netInflow - state_[k].density * volumeRate) - volumeRate / volume;
+    }
   }
 
   // Torque at the drive shaft: the drive gear's own pressure moment plus the driven gear's,

@@ -12,6 +12,7 @@
 #include "pump/fluid/fluid_properties.hpp"
 #include "pump/pump_parameters.hpp"
 #include "pump/tooth_space_kinematics.hpp"
+#include "solvers/stiff_integrator.hpp"
 
 namespace gp::pump {
 
@@ -48,15 +49,19 @@ class FluidNetwork {
                const ToothSpaceKinematics& kinematics);
 
   const NetworkLayout& layout() const { return layout_; }
-  // dp/dt of every control volume and the flows at shaft angle theta (rad).
+  // dp/dt of every control volume and the flows at shaft angle theta (rad). With a
+  // jacobian, also d(dp/dt)/dp from the conductance of every connection and the pressure
+  // dependence of K/rho (column-major n x n, zeroed by the caller). Density and viscosity
+  // changes of the flows are left out: Newton needs an approximate Jacobian only.
   void evaluate(double shaftAngle, const PumpInputs& inputs, std::span<const double> pressures,
-                std::span<double> pressureRates, NetworkFlows& flows) const;
+                std::span<double> pressureRates, NetworkFlows& flows,
+                solvers::JacobianView* jacobian = nullptr) const;
   // A plausible start: port chambers at the port pressures, TSVs at the pressure of the
   // side they are open to, ramping linearly across the sealed arc.
   std::vector<double> initialPressures(double shaftAngle, const PumpInputs& inputs) const;
 
  private:
-  double orifice(double area, double rhoMean, double nuMean, double pa, double pb) const;
+  double transitionPressure(double area, double rhoMean, double nuMean) const;
 
   const ExternalGearPumpParameters& parameters_;
   const PumpGeometry& geometry_;

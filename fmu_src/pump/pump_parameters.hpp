@@ -22,13 +22,22 @@ struct CasingParameters {
 
 struct OrificeParameters {
   double dischargeCoefficient = 0.7;  // C_d of every TSV opening, groove and port connection
-  double criticalReynolds = 50.0;     // laminar-turbulent transition of the orifice law
+  // Reynolds number below which the orifice law turns laminar (its regularisation). Small
+  // values make the law nearly singular at dp = 0 and the integration slow; at 1000 the
+  // small openings at working pressure differences (Re ~ 5000) are fully turbulent.
+  double criticalReynolds = 1000.0;
 };
 
 struct SolverParameters {
-  double relativeTolerance = 1e-5;
-  double absoluteTolerancePressure = 10.0;  // Pa
+  double relativeTolerance = 1e-4;
+  // Pa. Small, because at low pressure (entrained air, cavitation) the fluid is soft and a
+  // pressure error is a large mass error: 1 Pa keeps the mass balance within 0.1 %.
+  double absoluteTolerancePressure = 1.0;
   double maximumStep = 0.0;                 // s; 0 = no limit
+  // The analytic Jacobian is cheap: refresh it often, since the conductances change by
+  // decades within a few degrees of shaft angle (measured: 5/5 is fastest).
+  long jacobianInterval = 5;                // steps between Jacobian evaluations
+  long setupInterval = 5;                   // steps between linear solver setups
 };
 
 struct ExternalGearPumpParameters {

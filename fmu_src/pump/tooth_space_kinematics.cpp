@@ -1,5 +1,6 @@
 #include "pump/tooth_space_kinematics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -12,6 +13,7 @@ std::vector<double> sum(const std::vector<double>& a, const std::vector<double>&
   for (std::size_t k = 0; k < a.size(); ++k) s[k] = a[k] + b[k];
   return s;
 }
+double wrap(double psi) { return psi - kTwoPi * std::floor(psi / kTwoPi); }
 }  // namespace
 
 ToothSpaceKinematics::ToothSpaceKinematics(const PumpGeometry& geometry) {
@@ -22,41 +24,65 @@ ToothSpaceKinematics::ToothSpaceKinematics(const PumpGeometry& geometry) {
     // Areas are interpolated monotonically (never below zero); loads and the volume with a
     // smooth periodic spline, whose derivative integrates to zero over a revolution, so a
     // TSV returns to the same volume and its mass balance closes.
-    tables_.push_back(GearTables{
-        PeriodicTable(t.volume, PeriodicTable::Kind::spline),
-        PeriodicTable(sum(t.inletOpeningArea, t.inletGrooveArea), PeriodicTable::Kind::monotone),
-        PeriodicTable(sum(t.outletOpeningArea, t.outletGrooveArea), PeriodicTable::Kind::monotone),
-        PeriodicTable(t.leadingTipSealFraction, PeriodicTable::Kind::monotone),
-        PeriodicTable(t.momentOnOwnGear, PeriodicTable::Kind::spline),
-        PeriodicTable(t.momentOnOtherGear, PeriodicTable::Kind::spline),
-        PeriodicTable(t.forceOnOwnGearX, PeriodicTable::Kind::spline),
-        PeriodicTable(t.forceOnOwnGearY, PeriodicTable::Kind::spline),
-        PeriodicTable(t.forceOnOtherGearX, PeriodicTable::Kind::spline),
-        PeriodicTable(t.forceOnOtherGearY, PeriodicTable::Kind::spline),
-    });
+    using K = PeriodicTable::Kind;
+    const std::array<PeriodicTable, columnCount> columns{
+        PeriodicTable(t.volume, K::spline),
+        PeriodicTable(sum(t.inletOpeningArea, t.inletGrooveArea), K::monotone),
+        PeriodicTable(sum(t.outletOpeningArea, t.outletGrooveArea), K::monotone),
+        PeriodicTable(t.leadingTipSealFraction, K::monotone),
+        PeriodicTable(t.momentOnOwnGear, K::spline),
+        PeriodicTable(t.momentOnOtherGear, K::spline)};
+    GearTables g{{}, PeriodicTable(t.forceOnOwnGearX), PeriodicTable(t.forceOnOwnGearY),
+                 PeriodicTable(t.forceOnOtherGearX), PeriodicTable(t.forceOnOtherGearY)};
+    const int n = t.samples();
+    g.nodes.resize(static_cast<std::size_t>(n));
+    for (int k = 0; k < n; ++k) {
+      const double psi = kTwoPi * k / n;
+      for (int c = 0; c < columnCount; ++c) {
+        g.nodes[static_cast<std::size_t>(k)].value[c] = columns[c].value(psi);
+        g.nodes[static_cast<std::size_t>(k)].slope[c] = columns[c].derivative(psi);
+      }
+    }
+    tables_.push_back(std::move(g));
   }
 }
 
 double ToothSpaceKinematics::positionAngle(int gear, int toothSpace, double shaftAngle) const {
-  const double psi = phase_[gear] + angleRatio(gear) * shaftAngle + kTwoPi * toothSpace / teeth_[gear];
-  const double wrapped = std::fmod(psi, kTwoPi);
-  return wrapped < 0 ? wrapped + kTwoPi : wrapped;
+  return wrap(phase_[gear] + angleRatio(gear) * shaftAngle + kTwoPi * toothSpace / teeth_[gear]);
 }
 
 ToothSpaceSample ToothSpaceKinematics::sample(int gear, double psi) const {
-  const GearTables& t = tables_[gear];
+  // The same cubic Hermite interpolant as PeriodicTable (node values and slopes taken
+  // from it), evaluated for all columns from one interval lookup.
+  const std::vector<Node>& nodes = tables_[gear].nodes;
+  const int n = static_cast<int>(nodes.size());
+  const double step = kTwoPi / n;
+  const double x = wrap(psi) / step;
+  int i = static_cast<int>(x);
+  const double t = x - i;
+  i = std::min(i, n - 1);
+  const Node& a = nodes[static_cast<std::size_t>(i)];
+  const Node& b = nodes[static_cast<std::size_t>((i + 1) % n)];
+  const double t2 = t * t, t3 = t2 * t;
+  const double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + t, h01 = -2 * t3 + 3 * t2, h11 = t3 - t2;
+  auto value = [&](int c) { return h00 * a.value[c] + h01 * b.value[c] + step * (h10 * a.slope[c] + h11 * b.slope[c]); };
   ToothSpaceSample s;
   s.psi = psi;
-  s.volume = t.volume.value(psi);
-  s.dVolume_dPsi = t.volume.derivative(psi);
-  s.inletArea = std::max(0.0, t.inletArea.value(psi));
-  s.outletArea = std::max(0.0, t.outletArea.value(psi));
-  s.leadingTipSealFraction = std::clamp(t.tipSeal.value(psi), 0.0, 1.0);
-  s.momentOnOwnGear = t.momentOwn.value(psi);
-  s.momentOnOtherGear = t.momentOther.value(psi);
-  s.forceOnOwnGear = {t.forceOwnX.value(psi), t.forceOwnY.value(psi)};
-  s.forceOnOtherGear = {t.forceOtherX.value(psi), t.forceOtherY.value(psi)};
+  s.volume = value(cVolume);
+  const double d00 = 6 * t2 - 6 * t, d10 = 3 * t2 - 4 * t + 1, d01 = -6 * t2 + 6 * t, d11 = 3 * t2 - 2 * t;
+  s.dVolume_dPsi = (d00 * a.value[cVolume] + d01 * b.value[cVolume]) / step + d10 * a.slope[cVolume] +
+                   d11 * b.slope[cVolume];
+  s.inletArea = std::max(0.0, value(cInletArea));
+  s.outletArea = std::max(0.0, value(cOutletArea));
+  s.leadingTipSealFraction = std::clamp(value(cTipSeal), 0.0, 1.0);
+  s.momentOnOwnGear = value(cMomentOwn);
+  s.momentOnOtherGear = value(cMomentOther);
   return s;
+}
+
+ToothSpaceForces ToothSpaceKinematics::forces(int gear, double psi) const {
+  const GearTables& g = tables_[gear];
+  return {{g.forceOwnX.value(psi), g.forceOwnY.value(psi)}, {g.forceOtherX.value(psi), g.forceOtherY.value(psi)}};
 }
 
 }  // namespace gp::pump

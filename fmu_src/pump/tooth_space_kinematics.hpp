@@ -10,7 +10,7 @@
 
 namespace gp::pump {
 
-// The geometry of one TSV at one instant (per unit pressure for the loads).
+// The geometry of one TSV at one instant (loads per unit pressure).
 struct ToothSpaceSample {
   double psi = 0;                 // position angle of the TSV centre line, rad in [0, 2 pi)
   double volume = 0;              // m3
@@ -20,8 +20,12 @@ struct ToothSpaceSample {
   double leadingTipSealFraction = 0;
   double momentOnOwnGear = 0;     // N.m/Pa
   double momentOnOtherGear = 0;   // N.m/Pa
-  std::array<double, 2> forceOnOwnGear{};    // N/Pa
-  std::array<double, 2> forceOnOtherGear{};  // N/Pa
+};
+
+// Pressure forces per unit pressure (N/Pa) in the global frame, for the body dynamics.
+struct ToothSpaceForces {
+  std::array<double, 2> onOwnGear{};
+  std::array<double, 2> onOtherGear{};
 };
 
 class ToothSpaceKinematics {
@@ -29,20 +33,23 @@ class ToothSpaceKinematics {
   explicit ToothSpaceKinematics(const PumpGeometry& geometry);
 
   int teeth(int gear) const { return teeth_[gear]; }
-  // psi of TSV i of gear g at drive shaft angle theta (rad): gear 2 turns z1/z2 as fast.
+  // psi in [0, 2 pi) of TSV i of gear g at drive shaft angle theta: gear 2 turns z1/z2 as fast.
   double positionAngle(int gear, int toothSpace, double shaftAngle) const;
   // Rate of psi per unit shaft angle: 1 for the drive gear, z1/z2 for the driven gear.
   double angleRatio(int gear) const { return gear == 0 ? 1.0 : ratio_; }
   ToothSpaceSample sample(int gear, double psi) const;
+  ToothSpaceForces forces(int gear, double psi) const;
 
  private:
+  // The columns the right-hand side needs, stored node by node (value and node slope of
+  // each column's PeriodicTable), so one lookup serves all of them.
+  enum Column { cVolume, cInletArea, cOutletArea, cTipSeal, cMomentOwn, cMomentOther, columnCount };
+  struct Node {
+    std::array<double, columnCount> value;
+    std::array<double, columnCount> slope;
+  };
   struct GearTables {
-    PeriodicTable volume;
-    PeriodicTable inletArea;
-    PeriodicTable outletArea;
-    PeriodicTable tipSeal;
-    PeriodicTable momentOwn;
-    PeriodicTable momentOther;
+    std::vector<Node> nodes;
     PeriodicTable forceOwnX, forceOwnY, forceOtherX, forceOtherY;
   };
   std::array<int, 2> teeth_{};

@@ -6,6 +6,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -45,6 +46,7 @@ struct StiffIntegrator::Impl {
   std::size_t n;
   std::size_t nq;
   RightHandSide rhs;
+  JacobianFunction jacobianFunction;
   IntegratorOptions options;
   ContextPtr context;
   VectorPtr y;
@@ -77,6 +79,19 @@ struct StiffIntegrator::Impl {
       return -1;  // unrecoverable: CVODES stops and reports CV_RHSFUNC_FAIL
     }
   }
+  static int jacobianCallback(sunrealtype time, N_Vector yv, N_Vector, SUNMatrix jac, void* data, N_Vector, N_Vector,
+                      N_Vector) {
+    auto* self = static_cast<Impl*>(data);
+    try {
+      SUNMatZero(jac);
+      self->jacobianFunction(time, std::span<const double>(N_VGetArrayPointer(yv), self->n),
+                             JacobianView{SUNDenseMatrix_Data(jac), self->n});
+      return 0;
+    } catch (const std::exception& e) {
+      self->lastError = e.what();
+      return -1;
+    }
+  }
   static void errorHandler(int, const char* module, const char* function, char* msg, void* data) {
     // CVODES would print to stderr; an FMU must not, so keep the text for the exception.
     auto* self = static_cast<Impl*>(data);
@@ -88,13 +103,14 @@ struct StiffIntegrator::Impl {
 };
 
 StiffIntegrator::StiffIntegrator(std::size_t stateSize, std::size_t quadratureSize, RightHandSide rhs,
-                                 IntegratorOptions options)
+                                 IntegratorOptions options, JacobianFunction jacobian)
     : impl_(std::make_unique<Impl>()) {
   Impl& s = *impl_;
   s.n = stateSize;
   s.nq = quadratureSize;
   s.rhs = std::move(rhs);
   s.options = std::move(options);
+  s.jacobianFunction = std::move(jacobian);
   s.scratchQuadrature.resize(s.nq);
   s.scratchState.resize(s.n);
   SUNContext ctx = nullptr;
@@ -122,9 +138,12 @@ StiffIntegrator::StiffIntegrator(std::size_t stateSize, std::size_t quadratureSi
   s.jacobian.reset(SUNDenseMatrix(len, len, ctx));
   s.linearSolver.reset(SUNLinSol_Dense(s.y.get(), s.jacobian.get(), ctx));
   if (!s.jacobian || !s.linearSolver) throw IntegrationFailure("dense linear solver allocation failed");
-  // Dense Jacobian by CVODES' own difference quotients: n right-hand sides per evaluation,
-  // reused over many steps; exact enough for Newton on these small systems.
+  // Dense direct solver: the systems are small (tens of control volumes). The Jacobian is the
+  // model's own when it provides one, else CVODES' difference quotients (n evaluations).
   s.check(CVodeSetLinearSolver(mem, s.linearSolver.get(), s.jacobian.get()), "CVodeSetLinearSolver");
+  if (s.jacobianFunction) s.check(CVodeSetJacFn(mem, &Impl::jacobianCallback), "CVodeSetJacFn");
+  s.check(CVodeSetJacEvalFrequency(mem, s.options.jacobianEvaluationInterval), "CVodeSetJacEvalFrequency");
+  s.check(CVodeSetLSetupFrequency(mem, s.options.linearSolverSetupInterval), "CVodeSetLSetupFrequency");
   s.check(CVodeSetMaxNumSteps(mem, s.options.maximumStepsPerCall), "CVodeSetMaxNumSteps");
   s.check(CVodeSetMaxOrd(mem, s.options.maximumOrder), "CVodeSetMaxOrd");
   if (s.options.maximumStep > 0) s.check(CVodeSetMaxStep(mem, s.options.maximumStep), "CVodeSetMaxStep");
@@ -190,6 +209,34 @@ IntegratorStatistics StiffIntegrator::statistics() const {
   CVodeGetNumNonlinSolvConvFails(mem, &st.nonlinearConvergenceFailures);
   CVodeGetNumErrTestFails(mem, &st.errorTestFailures);
   return st;
+}
+
+}  // namespace gp::solvers
+
+namespace gp::solvers {
+
+double StiffIntegrator::lastStepSize() const {
+  sunrealtype h = 0;
+  CVodeGetLastStep(impl_->cvode.get(), &h);
+  return h;
+}
+
+int StiffIntegrator::lastOrder() const {
+  int q = 0;
+  CVodeGetLastOrder(impl_->cvode.get(), &q);
+  return q;
+}
+
+std::vector<double> StiffIntegrator::weightedLocalErrors() const {
+  const Impl& s = *impl_;
+  VectorPtr errors(N_VClone(s.y.get()));
+  VectorPtr weights(N_VClone(s.y.get()));
+  CVodeGetEstLocalErrors(s.cvode.get(), errors.get());
+  CVodeGetErrWeights(s.cvode.get(), weights.get());
+  std::vector<double> out(s.n);
+  for (std::size_t i = 0; i < s.n; ++i)
+    out[i] = std::abs(N_VGetArrayPointer(errors.get())[i] * N_VGetArrayPointer(weights.get())[i]);
+  return out;
 }
 
 }  // namespace gp::solvers

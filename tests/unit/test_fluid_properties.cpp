@@ -48,8 +48,10 @@ TEST(FluidProperties, BulkModulusIsConsistentWithDensity) {
     FluidParameters parameters;
     parameters.airFraction = air;
     const FluidModel fluid{parameters};
-    for (double p : {0.3e5, 1e5, 5e5, 50e5, 250e5}) {
-      const double dp = 1e-4 * p;
+    // Including a cavitating state below the floor (1000 Pa) and a negative state pressure.
+    for (double p : {-2e4, 300.0, 0.3e5, 1e5, 5e5, 50e5, 250e5}) {
+      if (p < 0 && air == 0.0) continue;  // liquid only: K ~ 1e18 there, beyond a difference quotient
+      const double dp = 1e-4 * std::max(std::abs(p), 1e4);
       const double drho = fluid.at(p + dp, 323.15).density - fluid.at(p - dp, 323.15).density;
       const double kNumeric = fluid.at(p, 323.15).density * 2.0 * dp / drho;
       EXPECT_NEAR(fluid.at(p, 323.15).bulkModulus / kNumeric, 1.0, 1e-5) << "air " << air << " p " << p;
@@ -72,10 +74,15 @@ TEST(FluidProperties, EntrainedAirSoftensTheFluidAtLowPressureOnly) {
   EXPECT_NEAR(kAir1 / e, 1.0, 0.01);
 }
 
-TEST(FluidProperties, PressureStaysAboveTheFloorInTheProperties) {
+TEST(FluidProperties, CavitatingStatesStayFiniteAndMonotone) {
   const FluidModel fluid{FluidParameters{}};
-  const auto s = fluid.at(-1e5, 323.15);  // a negative pressure from an overshooting iterate
-  EXPECT_TRUE(std::isfinite(s.density));
-  EXPECT_GT(s.density, 0.0);
-  EXPECT_GT(s.bulkModulus, 0.0);
+  double last = 0.0;
+  EXPECT_TRUE(std::isfinite(fluid.at(-1e7, 323.15).bulkModulus));  // an absurd Newton iterate
+  for (double p : {-2e4, -1e4, 0.0, 500.0, 1000.0, 2000.0}) {
+    const auto s = fluid.at(p, 323.15);
+    EXPECT_TRUE(std::isfinite(s.density) && std::isfinite(s.bulkModulus)) << p;
+    EXPECT_GT(s.density, last) << p;  // density strictly increasing: mass stays a function of p
+    EXPECT_GT(s.bulkModulus, 0.0) << p;
+    last = s.density;
+  }
 }

@@ -20,13 +20,24 @@ inline double orificeMassFlow(double dischargeCoefficient, double area, double d
          solvers::regularisedSignedSqrt(pa - pb, transitionPressure);
 }
 
+// d(mass flow)/d(pa - pb) of orificeMassFlow at fixed density: the orifice's conductance,
+// for the analytic Jacobian.
+inline double orificeConductance(double dischargeCoefficient, double area, double density, double pa, double pb,
+                                 double transitionPressure) {
+  if (area <= 0.0) return 0.0;
+  const double x = pa - pb;
+  const double e2 = transitionPressure * transitionPressure;
+  const double s = x * x + e2;
+  return dischargeCoefficient * area * std::sqrt(2.0 * density) * (0.5 * x * x + e2) / (s * std::sqrt(std::sqrt(s)));
+}
+
 // Transition pressure of an orifice of this area from a critical Reynolds number
 // Re = C_d d_h sqrt(2 dp / rho) / nu with d_h = sqrt(4 A / pi).
 inline double orificeTransitionPressure(double area, double dischargeCoefficient, double density,
                                         double kinematicViscosity, double criticalReynolds) {
-  const double hydraulicDiameter = std::sqrt(4.0 * std::max(area, 1e-12) / std::numbers::pi);
-  const double velocity = criticalReynolds * kinematicViscosity / (dischargeCoefficient * hydraulicDiameter);
-  return 0.5 * density * velocity * velocity;
+  // 0.5 rho (Re nu / (C_d d_h))^2 with d_h^2 = 4 A / pi, written without the square root.
+  const double reNu = criticalReynolds * kinematicViscosity / dischargeCoefficient;
+  return 0.5 * density * reNu * reNu * std::numbers::pi / (4.0 * std::max(area, 1e-12));
 }
 
 // Couette-Poiseuille flow through a plane gap, paper 002 Eq. (5):

@@ -1,9 +1,9 @@
 #include "pump/fluid/fluid_properties.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "solvers/smooth_functions.hpp"
 
 namespace gp::pump {
 namespace {
@@ -21,15 +21,37 @@ FluidModel::FluidModel(const FluidParameters& parameters) : parameters_(paramete
   if (!(waltherB_ > 0)) throw std::invalid_argument("fluid viscosity must fall with temperature");
 }
 
+const FluidModel::AtTemperature& FluidModel::atTemperature(double temperature) const {
+  if (temperature == cache_.temperature) return cache_;
+  const FluidParameters& f = parameters_;
+  cache_.temperature = temperature;
+  cache_.liquidDensity0 = f.density15C * std::exp(-f.thermalExpansion * (temperature - kT15));
+  cache_.bulkModulus0 = f.bulkModulus40C * std::exp(-f.bulkModulusTemperatureCoefficient * (temperature - kT40));
+  const double nuCentiStokes = std::pow(10.0, std::pow(10.0, waltherA_ - waltherB_ * std::log10(temperature))) - 0.7;
+  cache_.viscosity0 = nuCentiStokes * 1e-6 * cache_.liquidDensity0;
+  return cache_;
+}
+
 FluidState FluidModel::at(double pressure, double temperature) const {
   const FluidParameters& f = parameters_;
-  // Evaluate at a pressure no lower than the floor; smooth so the Jacobian stays continuous.
-  const double p = solvers::smoothMax(pressure, f.minimumPressure, 0.5 * f.minimumPressure);
+  // Below the floor the state pressure is mapped onto (0, floor) by p_s = floor exp((p - floor)
+  // / floor): continuously differentiable, strictly increasing, never zero. The density is
+  // rho(p_s) and the modulus is K(p_s) / (dp_s/dp), so K = rho / (d rho/dp) holds for the
+  // state pressure itself and a cavitating volume still conserves its mass exactly.
+  const double floor = f.minimumPressure;
+  double p = pressure;
+  double slope = 1.0;  // dp_s/dp
+  if (pressure < floor) {
+    // Bounded below so that absurd Newton iterates (p << 0) still give finite numbers.
+    slope = std::max(std::exp((pressure - floor) / floor), 1e-12);
+    p = floor * slope;
+  }
   const double dpRef = p - f.referencePressure;
 
   // Liquid (Murnaghan): K_l = K0 + K' dp, rho_l = rho0 (K_l/K0)^(1/K').
-  const double rho0 = f.density15C * std::exp(-f.thermalExpansion * (temperature - kT15));
-  const double k0 = f.bulkModulus40C * std::exp(-f.bulkModulusTemperatureCoefficient * (temperature - kT40));
+  const AtTemperature& base = atTemperature(temperature);
+  const double rho0 = base.liquidDensity0;
+  const double k0 = base.bulkModulus0;
   const double kl = std::max(k0 + f.bulkModulusPressureSlope * dpRef, 0.05 * k0);
   const double rhoL = rho0 * std::pow(kl / k0, 1.0 / f.bulkModulusPressureSlope);
 
@@ -42,11 +64,8 @@ FluidState FluidModel::at(double pressure, double temperature) const {
 
   FluidState s{};
   s.density = 1.0 / v;
-  s.bulkModulus = v / minusDvDp;  // K = -v dp/dv = rho / (d rho/dp)
-  const double nuCentiStokes = std::pow(10.0, std::pow(10.0, waltherA_ - waltherB_ * std::log10(temperature))) - 0.7;
-  const double nu0 = nuCentiStokes * 1e-6;
-  const double mu0 = nu0 * rho0;
-  s.dynamicViscosity = mu0 * std::exp(f.viscosityPressureCoefficient * dpRef);
+  s.bulkModulus = v / minusDvDp / slope;  // K = -v dp/dv = rho / (d rho/dp)
+  s.dynamicViscosity = base.viscosity0 * std::exp(f.viscosityPressureCoefficient * dpRef);
   s.kinematicViscosity = s.dynamicViscosity / rhoL;  // of the liquid, as the Walther points
   return s;
 }

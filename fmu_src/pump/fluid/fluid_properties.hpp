@@ -26,7 +26,9 @@ struct FluidParameters {
   double airFraction = 0.005;             // free-air volume fraction at p_ref, a
   double airPolytropicExponent = 1.4;     // n
   double referencePressure = 101325.0;    // Pa, p_ref (atmospheric)
-  double minimumPressure = 1000.0;        // Pa, pressures are evaluated no lower than this
+  // Pa: below this the fluid is cavitating; its properties follow a pressure mapped
+  // smoothly onto (0, minimumPressure), see FluidModel::at.
+  double minimumPressure = 1000.0;
 };
 
 struct FluidState {
@@ -46,9 +48,20 @@ class FluidModel {
   double waltherB() const { return waltherB_; }
 
  private:
+  // The temperature-only part of the properties. Evaluating it is most of the cost, and a
+  // right-hand side evaluates many volumes at one temperature, so the last one is kept.
+  struct AtTemperature {
+    double temperature = -1.0;
+    double liquidDensity0 = 0;  // rho_0(T) at p_ref
+    double bulkModulus0 = 0;    // K_0(T)
+    double viscosity0 = 0;      // mu_0(T) at p_ref, Pa s
+  };
+  const AtTemperature& atTemperature(double temperature) const;
+
   FluidParameters parameters_;
   double waltherA_;
   double waltherB_;
+  mutable AtTemperature cache_;  // per instance; instances are never shared between threads
 };
 
 }  // namespace gp::pump

@@ -17,15 +17,25 @@ namespace gp::pump {
 struct GearPairParameters {
   int teeth1 = 11;                 // z1, drive gear
   int teeth2 = 11;                 // z2, driven gear
-  double normalModule = 2.0e-3;    // m_n
+  double normalModule = 2.16e-3;   // m_n
   double normalPressureAngle = 0.349065850398866;  // alpha_n (20 deg)
   double helixAngle = 0.0;         // beta; 0 = spur
   double faceWidth = 9.5e-3;       // b
-  double profileShift1 = 0.0;      // x1 (in units of the module)
-  double profileShift2 = 0.0;      // x2
-  double addendumCoefficient = 1.0;   // h_a* : tip radius r_a = r + m (h_a* + x)
+  double profileShift1 = 0.45;     // x1 (in units of the module)
+  double profileShift2 = 0.45;     // x2
+  double addendumCoefficient = 0.8972222;  // h_a* : tip radius r_a = r + m (h_a* + x)
   double dedendumCoefficient = 1.25;  // h_f* : root radius r_f = r - m (h_f* - x)
   double centreDistance = 0.0;     // a; 0 = zero-backlash centre distance from the shifts
+  // Circumferential backlash on the working pitch circle (m), realised by thinning the teeth
+  // of both gears equally (each by half of it, arc length at its working pitch circle; an
+  // involute thinned at one radius is thinned by the same angle at every radius) at the
+  // zero-backlash centre distance of the nominal teeth. A centreDistance above that adds its
+  // own backlash on top (DerivedGeometry::circumferentialBacklash is the total). The driven
+  // gear lags the drive gear by half the total backlash: single-flank contact, the drive
+  // gear's front flanks (in its rotation sense) touching the driven gear's rear flanks along
+  // the line of action; the coast flanks have the backlash gap and do not seal.
+  // Must lie in [0, 0.1 normalModule]; 0 leaves the coast flanks touching (a zero gap).
+  double circumferentialBacklash = 0.04e-3;
   double tipClearance = 0.0;       // radial gap between tooth tip and casing bore (nominal)
   // Casing: the bore seals the tooth tips between these position angles (psi); outside
   // this arc the tooth spaces are open to the inlet (psi < sealStart) or outlet side.

@@ -21,6 +21,8 @@ struct DerivedGeometry {
   double contactRatio = 0;            // transverse eps_alpha
   double overlapRatio = 0;            // eps_beta = b sin(beta) / (pi m_n)
   double displacement = 0;            // m3 per revolution of the drive shaft, from the tables
+  double meshContactRatio = 0;        // cross-check of contactRatio from the sampled drive-flank contact
+  double circumferentialBacklash = 0; // total, on the working pitch circle (thinning + centre distance), m
   std::array<double, 2> pitchRadius{};
   std::array<double, 2> baseRadius{};
   std::array<double, 2> tipRadius{};
@@ -50,9 +52,25 @@ struct ToothSpaceTable {
   std::vector<double> forceOnOwnGearY;
   std::vector<double> forceOnOtherGearX;
   std::vector<double> forceOnOtherGearY;
-  double psiOfMinimumVolume = 0;             // where the trapped volume is smallest
+  // Passage (m2, whole face width) between this TSV and its mesh partner, the other gear's
+  // TSV in the same chamber: the coast-side backlash gap between this TSV's flank and the
+  // other gear's tooth in it (drive gear: its leading tooth's rear flank; driven gear: its
+  // trailing tooth's front flank), at most the mouth width, faded out to 0 at the edge of
+  // the mesh zone (|psi| >= mesh half width: no partner). Same value on both gears' rows
+  // for a partner pair (PumpGeometry::meshPartnerOffset).
+  std::vector<double> meshPartnerArea;
+  // Chamber timing. In the single-flank mesh the fluid between the gears forms chambers
+  // separated by the drive-flank contacts, each holding one TSV of each gear (partners);
+  // the chamber between two simultaneous contacts is the trapped volume. psiOfMinimumVolume
+  // is where the CHAMBER volume (this TSV + its partner) is smallest, in this gear's psi;
+  // the ideal relief grooves switch both partners there (the partner's psiOfMinimumVolume is
+  // the same instant). Helical gears: each axial slice switches at its own chamber minimum
+  // (the groove columns are slice sums); psiOfMinimumVolume is then that of the slice-summed
+  // chamber and marks the middle of the switching.
+  double psiOfMinimumVolume = 0;
   double maximumVolume = 0;                  // V in the casing, m3
-  double minimumVolume = 0;                  // m3
+  double minimumVolume = 0;                  // this TSV's V at psiOfMinimumVolume, m3
+  double chamberMinimumVolume = 0;           // V + partner's V at psiOfMinimumVolume, m3
   int samples() const { return static_cast<int>(volume.size()); }
 };
 
@@ -60,8 +78,16 @@ struct PumpGeometry {
   GearPairParameters parameters;
   DerivedGeometry derived;
   std::array<ToothSpaceTable, 2> toothSpace;  // [0] drive gear, [1] driven gear
-  // Phase of each gear's reference TSV centre line at shaft angle 0 (psi of TSV 0).
+  // Phase of each gear's reference TSV centre line at shaft angle 0 (psi of TSV 0). The
+  // driven gear lags by half the backlash: phase[1] = pi / z2 - backlash / (2 r_w2).
   std::array<double, 2> phaseAtZeroShaftAngle{};
+  // Mesh partners: the partner of the drive-gear TSV at psi1 (wrapped to (-pi, pi]) is the
+  // driven-gear TSV at psi2 = (z1 / z2) psi1 + meshPartnerOffset (mod 2 pi); conversely the
+  // partner of the driven TSV at psi2 is the drive TSV at psi1 = (z2 / z1) (psi2 -
+  // meshPartnerOffset) (equal gears: psi2 = psi1 + offset, psi1 = psi2 - offset). The
+  // offset is phaseAtZeroShaftAngle[1] - (z1 / z2) phaseAtZeroShaftAngle[0] (= pi / z2 -
+  // backlash / (2 r_w2)); for equal gears drive TSV i and driven TSV i are partners.
+  double meshPartnerOffset = 0;
 };
 
 // Throws std::invalid_argument with a message naming the parameter for impossible input

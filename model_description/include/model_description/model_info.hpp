@@ -3,8 +3,10 @@
 // modelDescription.xml, the GUID and the runtime value store can never disagree.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace gp::md {
@@ -66,5 +68,11 @@ struct ModelInfo {
   std::optional<std::size_t> indexOf(const std::string& name) const;
   std::size_t countOf(ScalarType type) const;
 };
+
+// The log categories an FMU declares: the FMI layer's own (logStatusWarning, logStatusError,
+// ..., logCalls) first, then the model's logCategories; pairs of (name, description).
+// The layer logs through its categories, so every FMU declares them without each model
+// having to list them.
+std::vector<std::pair<std::string, std::string>> effectiveLogCategories(const ModelInfo& info);
 
 }  // namespace gp::md

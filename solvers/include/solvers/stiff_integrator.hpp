@@ -20,12 +20,28 @@ struct IntegratorOptions {
   double maximumStep = 0.0;       // 0 = unlimited
   long maximumStepsPerCall = 100000;
   int maximumOrder = 5;
+  // Steps between Jacobian evaluations / linear solver setups (CVODES defaults 51 / 20).
+  // With an analytic Jacobian, refreshing often is cheap and avoids Newton failures when
+  // conductances change by decades within a few degrees of shaft angle.
+  long jacobianEvaluationInterval = 51;
+  long linearSolverSetupInterval = 20;
 };
 
 // y' = f(t, y) and q' = g(t, y); both evaluated in one call so a model computes its flows
 // once. quadratureDerivative may be empty when there are no quadratures.
 using RightHandSide = std::function<void(double t, std::span<const double> y, std::span<double> ydot,
                                          std::span<double> quadratureDerivative)>;
+
+// Column-major view of the dense n x n Jacobian d(ydot)/dy that CVODES factorises.
+struct JacobianView {
+  double* data;
+  std::size_t n;
+  double& operator()(std::size_t row, std::size_t column) const { return data[column * n + row]; }
+};
+
+// Fills the Jacobian at (t, y), starting from zero. An approximate Jacobian is enough for
+// the Newton iteration; a model that knows its conductances makes it almost free.
+using JacobianFunction = std::function<void(double t, std::span<const double> y, JacobianView jacobian)>;
 
 struct IntegratorStatistics {
   long steps = 0;
@@ -42,8 +58,9 @@ struct IntegrationFailure : std::runtime_error {
 
 class StiffIntegrator {
  public:
+  // Without a JacobianFunction CVODES forms the Jacobian by difference quotients.
   StiffIntegrator(std::size_t stateSize, std::size_t quadratureSize, RightHandSide rhs,
-                  IntegratorOptions options);
+                  IntegratorOptions options, JacobianFunction jacobian = {});
   ~StiffIntegrator();
   StiffIntegrator(const StiffIntegrator&) = delete;
   StiffIntegrator& operator=(const StiffIntegrator&) = delete;
@@ -57,6 +74,11 @@ class StiffIntegrator {
   std::span<const double> state() const;
   std::span<const double> quadratures() const;
   IntegratorStatistics statistics() const;
+  // Diagnostics of the last step: its size, order, and each state's estimated local error
+  // times its error weight (the component with the largest value limits the step).
+  double lastStepSize() const;
+  int lastOrder() const;
+  std::vector<double> weightedLocalErrors() const;
 
  private:
   struct Impl;

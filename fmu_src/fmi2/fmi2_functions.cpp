@@ -1,0 +1,295 @@
+// The FMI 2.0 C ABI of a co-simulation FMU: the 34 functions of fmi2Functions.h (common and
+// co-simulation; the model-exchange functions are not part of a co-simulation-only FMU and a
+// master finds them absent), each a thin wrapper that checks the state, forwards
+// to the Instance and maps exceptions to status codes in one barrier (guarded()). No C++
+// exception leaves this file.
+#include <exception>
+#include <memory>
+#include <new>
+#include <string>
+
+#include "fmi2Functions.h"
+#include "instance.hpp"
+
+namespace {
+
+using gp::fmi2::CallRefused;
+using gp::fmi2::Instance;
+using gp::fmi2::State;
+using gp::fmi2::StateMask;
+namespace masks = gp::fmi2::masks;
+
+// Logs without an instance (fmi2Instantiate before the instance exists).
+void logRaw(const fmi2CallbackFunctions* functions, fmi2String instanceName, fmi2Status status,
+            const char* category, const std::string& message) noexcept {
+  if (functions == nullptr || functions->logger == nullptr) return;
+  functions->logger(functions->componentEnvironment, instanceName != nullptr ? instanceName : "",
+                    status, category, "%s", message.c_str());
+}
+
+// The exception barrier: state check, call, and every exception turned into a status with
+// a message naming the function.
+template <class Body>
+fmi2Status guarded(fmi2Component c, const char* function, StateMask allowed,
+                   Body&& body) noexcept {
+  if (c == nullptr) return fmi2Error;  // nobody to log to
+  Instance& instance = *static_cast<Instance*>(c);
+  const auto report = [&](fmi2Status status, const char* what) noexcept {
+    try {
+      instance.logStatus(status, std::string(function) + ": " + what);
+    } catch (...) {
+    }
+  };
+  try {
+    if (instance.isLogging("logCalls")) instance.log(fmi2OK, "logCalls", function);
+    instance.require(allowed);
+    return body(instance);
+  } catch (const CallRefused& e) {
+    report(fmi2Error, e.what());
+    return fmi2Error;
+  } catch (const gp::fmi2::StepDiscarded& e) {
+    report(fmi2Discard, e.what());
+    return fmi2Discard;
+  } catch (const gp::fmi2::ModelError& e) {
+    report(fmi2Error, e.what());
+    return fmi2Error;
+  } catch (const std::bad_alloc&) {
+    instance.enterState(State::error);
+    report(fmi2Error, "out of memory");
+    return fmi2Error;
+  } catch (const std::exception& e) {
+    instance.enterState(State::error);
+    report(fmi2Error, (std::string("internal error: ") + e.what()).c_str());
+    return fmi2Error;
+  } catch (...) {
+    instance.enterState(State::fatal);
+    report(fmi2Fatal, "unknown exception; the instance can only be freed");
+    return fmi2Fatal;
+  }
+}
+
+// For a function of a capability this FMU does not declare.
+fmi2Status refuse(fmi2Component c, const char* function, const char* why) noexcept {
+  return guarded(c, function, masks::notFatal,
+                 [&](Instance&) -> fmi2Status { throw CallRefused(why); });
+}
+
+fmi2Status notApplicable(Instance& instance, const char* function, const char* what) {
+  instance.logStatus(fmi2Discard, std::string(function) + ": " + what);
+  return fmi2Discard;
+}
+
+}  // namespace
+
+extern "C" {
+
+const char* fmi2GetTypesPlatform(void) { return fmi2TypesPlatform; }
+const char* fmi2GetVersion(void) { return fmi2Version; }
+
+fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t nCategories,
+                               const fmi2String categories[]) {
+  return guarded(c, "fmi2SetDebugLogging", masks::setDebugLogging, [&](Instance& i) {
+    i.setDebugLogging(loggingOn != fmi2False, nCategories, categories);
+    return fmi2OK;
+  });
+}
+
+fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2String fmuGUID,
+                              fmi2String fmuResourceLocation,
+                              const fmi2CallbackFunctions* functions, fmi2Boolean /*visible*/,
+                              fmi2Boolean loggingOn) {
+  if (functions == nullptr || functions->logger == nullptr) return nullptr;
+  try {
+    gp::fmi2::InstantiateArguments args;
+    args.instanceName = instanceName != nullptr ? instanceName : "";
+    args.fmuType = fmuType;
+    args.guid = fmuGUID;
+    args.resourceLocation = fmuResourceLocation;
+    args.functions = *functions;
+    args.loggingOn = loggingOn != fmi2False;
+    // Ownership passes to the master until fmi2FreeInstance.
+    return std::make_unique<Instance>(args).release();
+  } catch (const std::exception& e) {
+    try {
+      logRaw(functions, instanceName, fmi2Error, "logStatusError",
+             std::string("fmi2Instantiate: ") + e.what());
+    } catch (...) {
+    }
+  } catch (...) {
+    logRaw(functions, instanceName, fmi2Error, "logStatusError",
+           "fmi2Instantiate: unknown exception");
+  }
+  return nullptr;
+}
+
+void fmi2FreeInstance(fmi2Component c) {
+  // Always safe, also in error and fatal: the destructors release everything.
+  const std::unique_ptr<Instance> owned(static_cast<Instance*>(c));
+}
+
+fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fmi2Real tolerance,
+                               fmi2Real startTime, fmi2Boolean stopTimeDefined,
+                               fmi2Real stopTime) {
+  return guarded(c, "fmi2SetupExperiment", masks::setupExperiment, [&](Instance& i) {
+    i.setupExperiment(toleranceDefined != fmi2False, tolerance, startTime,
+                      stopTimeDefined != fmi2False, stopTime);
+    return fmi2OK;
+  });
+}
+
+fmi2Status fmi2EnterInitializationMode(fmi2Component c) {
+  return guarded(c, "fmi2EnterInitializationMode", masks::enterInitializationMode,
+                 [](Instance& i) {
+                   i.enterInitializationMode();
+                   return fmi2OK;
+                 });
+}
+
+fmi2Status fmi2ExitInitializationMode(fmi2Component c) {
+  return guarded(c, "fmi2ExitInitializationMode", masks::exitInitializationMode,
+                 [](Instance& i) {
+                   i.exitInitializationMode();
+                   return fmi2OK;
+                 });
+}
+
+fmi2Status fmi2Terminate(fmi2Component c) {
+  return guarded(c, "fmi2Terminate", masks::terminate, [](Instance& i) {
+    i.terminate();
+    return fmi2OK;
+  });
+}
+
+fmi2Status fmi2Reset(fmi2Component c) {
+  return guarded(c, "fmi2Reset", masks::reset, [](Instance& i) {
+    i.reset();
+    return fmi2OK;
+  });
+}
+
+#define GP_FMI2_GET_SET(Type, CType)                                                          \
+  fmi2Status fmi2Get##Type(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,        \
+                           CType value[]) {                                                   \
+    return guarded(c, "fmi2Get" #Type, masks::get, [&](Instance& i) {                         \
+      i.get##Type(vr, nvr, value);                                                            \
+      return fmi2OK;                                                                          \
+    });                                                                                       \
+  }                                                                                           \
+  fmi2Status fmi2Set##Type(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,        \
+                           const CType value[]) {                                             \
+    return guarded(c, "fmi2Set" #Type, masks::set, [&](Instance& i) {                         \
+      i.set##Type(vr, nvr, value);                                                            \
+      return fmi2OK;                                                                          \
+    });                                                                                       \
+  }
+
+GP_FMI2_GET_SET(Real, fmi2Real)
+GP_FMI2_GET_SET(Integer, fmi2Integer)
+GP_FMI2_GET_SET(Boolean, fmi2Boolean)
+#undef GP_FMI2_GET_SET
+
+fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference[], size_t nvr, fmi2String[]) {
+  return guarded(c, "fmi2GetString", masks::get, [&](Instance&) {
+    if (nvr > 0) throw CallRefused("this FMU has no String variables");
+    return fmi2OK;
+  });
+}
+
+fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference[], size_t nvr,
+                         const fmi2String[]) {
+  return guarded(c, "fmi2SetString", masks::set, [&](Instance&) {
+    if (nvr > 0) throw CallRefused("this FMU has no String variables");
+    return fmi2OK;
+  });
+}
+
+fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate*) {
+  return refuse(c, "fmi2GetFMUstate", "not supported (canGetAndSetFMUstate=\"false\")");
+}
+fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate) {
+  return refuse(c, "fmi2SetFMUstate", "not supported (canGetAndSetFMUstate=\"false\")");
+}
+fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate* state) {
+  // Freeing "no state" is a no-op by the standard, so a careful master may call it.
+  if (state == nullptr || *state == nullptr) return c != nullptr ? fmi2OK : fmi2Error;
+  return refuse(c, "fmi2FreeFMUstate", "not supported (canGetAndSetFMUstate=\"false\")");
+}
+fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate, size_t*) {
+  return refuse(c, "fmi2SerializedFMUstateSize", "not supported (canSerializeFMUstate=\"false\")");
+}
+fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate, fmi2Byte[], size_t) {
+  return refuse(c, "fmi2SerializeFMUstate", "not supported (canSerializeFMUstate=\"false\")");
+}
+fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte[], size_t, fmi2FMUstate*) {
+  return refuse(c, "fmi2DeSerializeFMUstate", "not supported (canSerializeFMUstate=\"false\")");
+}
+fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference[], size_t,
+                                        const fmi2ValueReference[], size_t, const fmi2Real[],
+                                        fmi2Real[]) {
+  return refuse(c, "fmi2GetDirectionalDerivative",
+                "not supported (providesDirectionalDerivative=\"false\")");
+}
+
+// Co-simulation.
+fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference[], size_t,
+                                       const fmi2Integer[], const fmi2Real[]) {
+  return refuse(c, "fmi2SetRealInputDerivatives", "not supported (canInterpolateInputs=\"false\")");
+}
+fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReference[], size_t,
+                                        const fmi2Integer[], fmi2Real[]) {
+  return refuse(c, "fmi2GetRealOutputDerivatives",
+                "not supported (maxOutputDerivativeOrder=\"0\")");
+}
+
+fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint,
+                      fmi2Real communicationStepSize, fmi2Boolean /*noSetFMUStatePriorToCurrentPoint*/) {
+  return guarded(c, "fmi2DoStep", masks::doStep, [&](Instance& i) {
+    i.doStep(currentCommunicationPoint, communicationStepSize);
+    return fmi2OK;
+  });
+}
+
+fmi2Status fmi2CancelStep(fmi2Component c) {
+  return refuse(c, "fmi2CancelStep", "not supported: fmi2DoStep never returns fmi2Pending");
+}
+
+fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status*) {
+  return guarded(c, "fmi2GetStatus", masks::status, [&](Instance& i) {
+    (void)s;  // fmi2DoStepStatus and fmi2PendingStatus both need an asynchronous step
+    return notApplicable(i, "fmi2GetStatus", "no status of this kind: fmi2DoStep never returns fmi2Pending");
+  });
+}
+
+fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real* value) {
+  return guarded(c, "fmi2GetRealStatus", masks::status, [&](Instance& i) {
+    if (s != fmi2LastSuccessfulTime)
+      return notApplicable(i, "fmi2GetRealStatus", "only fmi2LastSuccessfulTime is a Real status");
+    if (value == nullptr) throw CallRefused("value is null");
+    *value = i.time();
+    return fmi2OK;
+  });
+}
+
+fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind, fmi2Integer*) {
+  return guarded(c, "fmi2GetIntegerStatus", masks::status, [&](Instance& i) {
+    return notApplicable(i, "fmi2GetIntegerStatus", "FMI 2.0 defines no Integer status");
+  });
+}
+
+fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boolean* value) {
+  return guarded(c, "fmi2GetBooleanStatus", masks::status, [&](Instance& i) {
+    if (s != fmi2Terminated)
+      return notApplicable(i, "fmi2GetBooleanStatus", "only fmi2Terminated is a Boolean status");
+    if (value == nullptr) throw CallRefused("value is null");
+    *value = fmi2False;  // a discarded step never asks the master to end the simulation
+    return fmi2OK;
+  });
+}
+
+fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind, fmi2String*) {
+  return guarded(c, "fmi2GetStringStatus", masks::status, [&](Instance& i) {
+    return notApplicable(i, "fmi2GetStringStatus", "no pending step: fmi2DoStep never returns fmi2Pending");
+  });
+}
+
+}  // extern "C"

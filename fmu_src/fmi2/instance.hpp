@@ -1,0 +1,107 @@
+// One FMU instance: the variable table, the values, the model and the FMI 2.0 state
+// machine. Knows the FMI types but not the C entry points (fmi2_functions.cpp), which wrap
+// every call in one exception barrier. Nothing here is static or global: each instance owns
+// all it uses, so instances in many threads never share mutable data.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fmi2FunctionTypes.h"
+#include "model.hpp"
+#include "states.hpp"
+
+namespace gp::fmi2 {
+
+// A request the instance refuses (illegal state, bad argument or value): fmi2Error, and
+// the instance is left exactly as it was.
+struct CallRefused : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct InstantiateArguments {
+  std::string instanceName;
+  fmi2Type fmuType = fmi2CoSimulation;
+  const char* guid = nullptr;              // may be null: refused
+  const char* resourceLocation = nullptr;  // may be null: no resources
+  fmi2CallbackFunctions functions{};       // logger must be non-null
+  bool loggingOn = false;
+};
+
+class Instance {
+ public:
+  // Throws CallRefused naming the reason (wrong type, GUID, name, resource location).
+  explicit Instance(const InstantiateArguments& args);
+  Instance(const Instance&) = delete;
+  Instance& operator=(const Instance&) = delete;
+  ~Instance();
+
+  State state() const { return state_; }
+  // Used by the exception barrier when a call failed beyond a refusal.
+  void enterState(State s) { state_ = s; }
+  // Throws CallRefused("illegal call in state <state>") unless the state is in the mask.
+  void require(StateMask allowed) const;
+
+  // Logging (instance_logging.cpp). Warnings, discards, errors and fatals always go to the
+  // logger; fmi2OK messages only when their category is switched on.
+  void log(fmi2Status status, std::string_view category, std::string_view message) const noexcept;
+  void logStatus(fmi2Status status, std::string_view message) const noexcept;
+  bool isLogging(std::string_view category) const noexcept;
+  void setDebugLogging(bool loggingOn, std::size_t nCategories, const fmi2String categories[]);
+
+  // Life cycle (instance.cpp).
+  void setupExperiment(bool toleranceDefined, double tolerance, double startTime,
+                       bool stopTimeDefined, double stopTime);
+  void enterInitializationMode();
+  void exitInitializationMode();
+  void doStep(double currentCommunicationPoint, double stepSize);
+  void terminate();
+  void reset();
+  double time() const { return time_; }
+
+  // Values (instance_values.cpp): all-or-nothing, every reference and value checked first.
+  void getReal(const fmi2ValueReference vr[], std::size_t n, fmi2Real value[]);
+  void getInteger(const fmi2ValueReference vr[], std::size_t n, fmi2Integer value[]);
+  void getBoolean(const fmi2ValueReference vr[], std::size_t n, fmi2Boolean value[]);
+  void setReal(const fmi2ValueReference vr[], std::size_t n, const fmi2Real value[]);
+  void setInteger(const fmi2ValueReference vr[], std::size_t n, const fmi2Integer value[]);
+  void setBoolean(const fmi2ValueReference vr[], std::size_t n, const fmi2Boolean value[]);
+
+ private:
+  const md::Variable& variable(md::ScalarType type, fmi2ValueReference vr) const;
+  void checkSettable(const md::Variable& v) const;
+  void checkReal(const md::Variable& v, double value) const;
+  void checkInteger(const md::Variable& v, int value) const;
+  // Brings computed values up to date before a get of the given variables.
+  void refreshBeforeGet(md::ScalarType type, const fmi2ValueReference vr[], std::size_t n);
+  void markSet();
+  void resetExperiment();
+  void createModelAndValues();
+
+  std::string name_;
+  fmi2CallbackFunctions functions_;
+  md::ModelInfo info_;
+  // Per type: valueReference -> index into info_.variables.
+  std::vector<std::size_t> indexByVr_[3];
+  std::vector<std::string> categories_;
+  std::vector<bool> categoryOn_;
+  ModelContext context_;  // before model_: the model may keep a reference to it
+  ValueStore values_;
+  std::unique_ptr<Model> model_;
+
+  State state_ = State::instantiated;
+  double time_ = 0.0;
+  double startTime_ = 0.0;
+  double stopTime_ = 0.0;
+  double tolerance_ = 0.0;
+  bool stopTimeDefined_ = false;
+  bool toleranceDefined_ = false;
+  bool parametersDirty_ = true;  // initialization mode: calculateParameters() needed
+  bool inputsDirty_ = false;     // stepComplete: updateOutputs() needed
+};
+
+}  // namespace gp::fmi2

@@ -1,0 +1,51 @@
+// Scalar geometry of the gear pair in its casing: both transverse profiles, the working
+// pressure angle and centre distance, line-of-action timing, contact ratio; and the
+// validation of the input (std::invalid_argument naming the offending parameter).
+#pragma once
+
+#include <array>
+
+#include "pump/geometry/gear_pair.hpp"
+#include "pump/geometry/involute_profile.hpp"
+#include "pump/geometry/planar.hpp"
+#include "pump/geometry/tooth_space_tables.hpp"
+
+namespace gp::pump::geometry {
+
+struct GearPairGeometry {
+  std::array<ToothProfile, 2> gear;  // transverse profiles, [0] drive, [1] driven
+  double centreDistance = 0;
+  double workingPressureAngle = 0;   // transverse
+  double basePitch = 0;              // transverse, equal on both gears
+  double contactRatio = 0;
+  double overlapRatio = 0;
+  std::array<double, 2> boreRadius{};  // r_a + tip clearance
+  // For the TSV of gear g in its own section frame (tooth_space_section.hpp): the psi at
+  // which the drive-side contact on the front flank of its trailing tooth begins (the
+  // other gear's tip meets the line of action). By the mirror symmetry of the mesh about
+  // the line of centres the coast-side contact on the leading tooth ends at -that psi.
+  std::array<double, 2> trailingContactStart{};
+  // Angle over which one flank pair stays in contact, per gear: 2 pi eps_alpha / z.
+  std::array<double, 2> contactSpan{};
+  // Total circumferential backlash on the working pitch circle (tooth thinning plus any
+  // extra centre distance): p_w - s_w1 - s_w2.
+  double backlash = 0;
+  // Single-flank mesh: in gear g's section frame the other gear is turned by otherPhase[g]
+  // (in the other gear's own angle) from the centred position psi' = (z_g / z_other) psi.
+  // The driven gear lags: otherPhase[0] = -backlash / (2 r_w2), otherPhase[1] = +backlash / (2 r_w1).
+  std::array<double, 2> otherPhase{};
+  // Division of the fluid between the two gears' tooth spaces, global frame: the polyline
+  // bottom bore cusp -> line of action where the driven tip circle cuts it (start of
+  // contact) -> line of action where the drive tip circle cuts it (end of contact) -> top
+  // bore cusp. Every flank contact lies on its middle segment, so the division passes
+  // through every contact point; the drive gear's fluid lies left of it (smaller x).
+  std::array<Vec2, 4> dividingLine{};
+};
+
+// Validates and derives; throws std::invalid_argument("<parameter>: reason").
+GearPairGeometry makeGearPairGeometry(const GearPairParameters& parameters);
+
+// All DerivedGeometry fields except the displacement (which comes from the tables).
+DerivedGeometry derivedGeometry(const GearPairParameters& parameters, const GearPairGeometry& pair);
+
+}  // namespace gp::pump::geometry

@@ -1,0 +1,182 @@
+#include "model_description/validation.hpp"
+
+#include <cmath>
+#include <set>
+#include <string>
+
+#include "model_description/names.hpp"
+#include "model_description/units.hpp"
+
+namespace gp::md {
+namespace {
+
+std::string quoted(const Variable& v) { return "variable '" + v.name + "'"; }
+
+[[noreturn]] void fail(const Variable& v, const std::string& what) {
+  throw InvalidModelInfo(quoted(v) + ": " + what);
+}
+
+bool isIdentifier(const std::string& s) {
+  if (s.empty()) return false;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
+    const bool alpha = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+    const bool digit = c >= '0' && c <= '9';
+    if (!alpha && !(digit && i > 0)) return false;
+  }
+  return true;
+}
+
+// The causality/variability/initial table of FMI 2.0 (section 2.2.7).
+void checkCombination(const Variable& v) {
+  const Causality c = v.causality;
+  const Variability var = v.variability;
+  const Initial init = v.initial;
+  const auto combo = [&] {
+    return std::string("causality=") + std::string(toString(c)) +
+           " with variability=" + std::string(toString(var));
+  };
+  const auto initialMustBe = [&](std::initializer_list<Initial> allowed) {
+    if (init == Initial::unset) return;
+    for (const Initial a : allowed)
+      if (a == init) return;
+    fail(v, "initial=" + std::string(toString(init)) + " is not allowed for " + combo());
+  };
+  switch (var) {
+    case Variability::constant:
+      if (c != Causality::output && c != Causality::local) fail(v, combo() + " is not allowed");
+      initialMustBe({Initial::exact});
+      break;
+    case Variability::fixed:
+    case Variability::tunable:
+      if (c == Causality::parameter) {
+        initialMustBe({Initial::exact});
+      } else if (c == Causality::calculatedParameter || c == Causality::local) {
+        initialMustBe({Initial::calculated, Initial::approx});
+      } else {
+        fail(v, combo() + " is not allowed");
+      }
+      break;
+    case Variability::discrete:
+    case Variability::continuous:
+      if (c == Causality::parameter || c == Causality::calculatedParameter) {
+        fail(v, combo() + " is not allowed");
+      } else if (c == Causality::input || c == Causality::independent) {
+        if (init != Initial::unset) fail(v, "initial is not allowed for " + combo());
+        if (c == Causality::independent && var != Variability::continuous)
+          fail(v, "an independent variable must be continuous");
+      }
+      break;
+  }
+  if (v.type != ScalarType::Real && var == Variability::continuous)
+    fail(v, "only Real variables can be continuous");
+}
+
+void checkValues(const Variable& v) {
+  const auto finite = [&](double x, const char* what) {
+    if (!std::isfinite(x)) fail(v, std::string(what) + " is not finite");
+  };
+  if (v.hasStart) finite(v.start, "start");
+  if (v.min) finite(*v.min, "min");
+  if (v.max) finite(*v.max, "max");
+  if (v.type == ScalarType::Boolean && (v.min || v.max))
+    fail(v, "a Boolean has no min or max");
+  if (v.type != ScalarType::Real) {
+    const auto integral = [&](double x, const char* what) {
+      if (std::trunc(x) != x || std::fabs(x) > 2147483647.0)
+        fail(v, std::string(what) + " must be a 32-bit integer");
+    };
+    if (v.hasStart) integral(v.start, "start");
+    if (v.min) integral(*v.min, "min");
+    if (v.max) integral(*v.max, "max");
+    if (v.type == ScalarType::Boolean && v.hasStart && v.start != 0.0 && v.start != 1.0)
+      fail(v, "a Boolean start must be 0 or 1");
+  }
+  if (v.min && v.max && *v.min > *v.max) fail(v, "min is greater than max");
+  if (v.hasStart && v.min && v.start < *v.min) fail(v, "start is below min");
+  if (v.hasStart && v.max && v.start > *v.max) fail(v, "start is above max");
+  if (hasStartInDescription(v) && !v.hasStart)
+    fail(v, "needs a start value (input, or initial exact/approx)");
+}
+
+void checkUnits(const Variable& v) {
+  if (v.type != ScalarType::Real) {
+    if (!v.unit.empty() || !v.displayUnit.empty()) fail(v, "only Real variables have units");
+    return;
+  }
+  if (v.unit.empty()) {
+    if (!v.displayUnit.empty()) fail(v, "displayUnit '" + v.displayUnit + "' without a unit");
+    return;
+  }
+  const UnitDefinition* unit = findUnit(v.unit);
+  if (unit == nullptr) fail(v, "unknown unit '" + v.unit + "' (see units.hpp)");
+  if (!v.displayUnit.empty() && findDisplayUnit(*unit, v.displayUnit) == nullptr)
+    fail(v, "unit '" + v.unit + "' has no display unit '" + v.displayUnit + "'");
+}
+
+void checkDependencies(const ModelInfo& info, const Variable& v) {
+  if (v.dependsOn.empty()) return;
+  if (v.causality != Causality::output) fail(v, "only outputs may list dependsOn");
+  for (const std::string& name : v.dependsOn) {
+    const auto index = info.indexOf(name);
+    if (!index) fail(v, "dependsOn names unknown variable '" + name + "'");
+    if (info.variables[*index].causality != Causality::input)
+      fail(v, "dependsOn names '" + name + "', which is not an input");
+  }
+}
+
+}  // namespace
+
+Initial effectiveInitial(const Variable& v) {
+  if (v.initial != Initial::unset) return v.initial;
+  switch (v.causality) {
+    case Causality::parameter: return Initial::exact;
+    case Causality::calculatedParameter: return Initial::calculated;
+    case Causality::input:
+    case Causality::independent: return Initial::unset;
+    case Causality::output:
+    case Causality::local:
+      return v.variability == Variability::constant ? Initial::exact : Initial::calculated;
+  }
+  return Initial::unset;
+}
+
+bool hasStartInDescription(const Variable& v) {
+  if (v.causality == Causality::independent) return false;
+  if (v.causality == Causality::input) return true;
+  const Initial init = effectiveInitial(v);
+  return init == Initial::exact || init == Initial::approx;
+}
+
+void validateModelInfo(const ModelInfo& info) {
+  if (info.modelName.empty()) throw InvalidModelInfo("modelName is empty");
+  if (!isIdentifier(info.modelIdentifier))
+    throw InvalidModelInfo("modelIdentifier '" + info.modelIdentifier +
+                           "' is not a C identifier");
+  if (info.variables.empty()) throw InvalidModelInfo("the variable table is empty");
+  const DefaultExperiment& e = info.defaultExperiment;
+  if (!(std::isfinite(e.startTime) && std::isfinite(e.stopTime) && e.stopTime > e.startTime))
+    throw InvalidModelInfo("defaultExperiment: stopTime must be finite and after startTime");
+  if (!(e.tolerance > 0.0 && e.stepSize > 0.0 && std::isfinite(e.tolerance) &&
+        std::isfinite(e.stepSize)))
+    throw InvalidModelInfo("defaultExperiment: tolerance and stepSize must be positive");
+  if (info.maxOutputDerivativeOrder < 0)
+    throw InvalidModelInfo("maxOutputDerivativeOrder is negative");
+
+  std::set<std::string> names;
+  unsigned next[3] = {0, 0, 0};
+  for (const Variable& v : info.variables) {
+    if (v.name.empty()) throw InvalidModelInfo("a variable has an empty name");
+    for (const char ch : v.name)
+      if (static_cast<unsigned char>(ch) <= ' ') fail(v, "name contains whitespace");
+    if (!names.insert(v.name).second) fail(v, "name is used twice");
+    if (v.valueReference != next[static_cast<int>(v.type)]++)
+      fail(v, "valueReference out of sequence (call ModelInfo::assignValueReferences())");
+    checkCombination(v);
+    checkValues(v);
+    checkUnits(v);
+    checkDependencies(info, v);
+  }
+}
+
+}  // namespace gp::md

@@ -1,0 +1,23 @@
+# Tests of the FMI 2.0 layer, driving the real FirstOrderTest FMU binary through dlopen.
+add_subdirectory(fixture)
+find_package(Threads REQUIRED)
+
+add_executable(gp_fmi2_tests
+  lifecycle_test.cpp
+  values_test.cpp
+  logging_capabilities_test.cpp
+  binary_test.cpp
+  resource_uri_test.cpp
+  value_store_test.cpp
+  ${GP_FMI2_SOURCE_DIR}/resource_uri.cpp)
+target_include_directories(gp_fmi2_tests PRIVATE ${GP_FMI2_SOURCE_DIR})
+target_link_libraries(gp_fmi2_tests PRIVATE gp_fmi2_model gp_fmi2_headers GTest::gtest_main
+  ${CMAKE_DL_LIBS} Threads::Threads)
+get_target_property(fixture_dir FirstOrderTest_fmu GP_FMU_STAGING_DIR)
+target_compile_definitions(gp_fmi2_tests PRIVATE
+  GP_FIXTURE_SO="${fixture_dir}/binaries/linux64/FirstOrderTest.so"
+  GP_FIXTURE_DIR="${fixture_dir}"
+  GP_FIXTURE_FMU="$<TARGET_PROPERTY:FirstOrderTest_fmu,GP_FMU_FILE>"
+  GP_CMAKE_COMMAND="${CMAKE_COMMAND}")
+add_dependencies(gp_fmi2_tests FirstOrderTest_fmu)
+gtest_discover_tests(gp_fmi2_tests DISCOVERY_MODE PRE_TEST)

@@ -1,0 +1,112 @@
+// fmi2Get*/fmi2Set*: reference, type, state and value checks, all-or-nothing writes.
+#include <limits>
+
+#include "fmi2_test_base.hpp"
+
+namespace gp::test {
+namespace {
+
+TEST_F(Fmi2Test, NaNAndInfinityAreRefusedNamingTheVariable) {
+  const fmi2Component c = ready();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(setReal(c, &vr::u, 1, &nan), fmi2Error);
+  EXPECT_TRUE(log.contains("fmi2SetReal: variable 'u'", fmi2Error)) << log.all();
+  EXPECT_TRUE(log.contains("not finite", fmi2Error));
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(setReal(c, &vr::u, 1, &inf), fmi2Error);
+  EXPECT_DOUBLE_EQ(real(c, vr::u), 0.0);
+  EXPECT_EQ(doStep(c, 0.0, 0.1, fmi2True), fmi2OK) << "a refused set leaves the instance usable";
+}
+
+TEST_F(Fmi2Test, OutOfRangeParameterIsRefusedWithValueAndRange) {
+  const fmi2Component c = make();
+  const double zero = 0.0;
+  EXPECT_EQ(setReal(c, &vr::tau, 1, &zero), fmi2Error);
+  EXPECT_TRUE(log.contains("variable 'tau': value 0 is outside its range [1e-06, 1e+06]",
+                           fmi2Error))
+      << log.all();
+  const fmi2Integer negative = -1;
+  EXPECT_EQ(setInteger(c, &vr::failAtStep, 1, &negative), fmi2Error);
+  EXPECT_TRUE(log.contains("variable 'failAtStep': value -1 is outside its range [0, +inf]",
+                           fmi2Error))
+      << log.all();
+}
+
+TEST_F(Fmi2Test, SetIsAllOrNothing) {
+  const fmi2Component c = make();
+  const fmi2ValueReference refs[] = {vr::u, vr::tau};
+  const double values[] = {5.0, -1.0};
+  EXPECT_EQ(setReal(c, refs, 2, values), fmi2Error);
+  ASSERT_EQ(enterInit(c), fmi2OK);
+  EXPECT_DOUBLE_EQ(real(c, vr::u), 0.0);
+  EXPECT_DOUBLE_EQ(real(c, vr::tau), 1.0);
+}
+
+TEST_F(Fmi2Test, WhoMayBeSetDependsOnCausalityVariabilityAndState) {
+  const fmi2Component c = ready();
+  const double two = 2.0;
+  EXPECT_EQ(setReal(c, &vr::tau, 1, &two), fmi2Error);
+  EXPECT_TRUE(log.contains("variable 'tau' (causality=parameter, variability=fixed) cannot be "
+                           "set in state stepComplete",
+                           fmi2Error))
+      << log.all();
+  EXPECT_EQ(setReal(c, &vr::k, 1, &two), fmi2OK) << "tunable";
+  EXPECT_EQ(setReal(c, &vr::y, 1, &two), fmi2Error);
+  EXPECT_TRUE(log.contains("variable 'y' (causality=output", fmi2Error));
+  EXPECT_EQ(setReal(c, &vr::omega_c, 1, &two), fmi2Error);
+  const fmi2Integer five = 5;
+  EXPECT_EQ(setInteger(c, &vr::steps, 1, &five), fmi2Error);
+  const double u = 1.0;
+  ASSERT_EQ(setReal(c, &vr::u, 1, &u), fmi2OK);
+  EXPECT_DOUBLE_EQ(real(c, vr::e), 2.0) << "e = k*u - y follows the tunable k and input u";
+  ASSERT_EQ(doStep(c, 0.0, 1.0, fmi2True), fmi2OK);
+  EXPECT_NEAR(real(c, vr::y), 2.0 * (1.0 - std::exp(-1.0)), 1e-12);
+}
+
+TEST_F(Fmi2Test, ValueReferencesAreCheckedPerType) {
+  const fmi2Component c = ready();
+  const fmi2ValueReference bad = 7;
+  double value = 0.0;
+  EXPECT_EQ(getReal(c, &bad, 1, &value), fmi2Error);
+  EXPECT_TRUE(log.contains("valueReference 7 is not a Real variable", fmi2Error)) << log.all();
+  const fmi2ValueReference two = 2;
+  fmi2Boolean flag = 0;
+  EXPECT_EQ(getBoolean(c, &two, 1, &flag), fmi2Error);
+  EXPECT_EQ(getReal(c, nullptr, 1, &value), fmi2Error);
+  EXPECT_EQ(getReal(c, nullptr, 0, nullptr), fmi2OK) << "nothing requested";
+}
+
+TEST_F(Fmi2Test, BooleansAreNormalised) {
+  const fmi2Component c = ready();
+  const fmi2Boolean odd = 42;
+  ASSERT_EQ(setBoolean(c, &vr::hold, 1, &odd), fmi2OK);
+  fmi2Boolean back = 0;
+  ASSERT_EQ(getBoolean(c, &vr::hold, 1, &back), fmi2OK);
+  EXPECT_EQ(back, fmi2True);
+  const double u = 1.0;
+  ASSERT_EQ(setReal(c, &vr::u, 1, &u), fmi2OK);
+  ASSERT_EQ(doStep(c, 0.0, 1.0, fmi2True), fmi2OK);
+  EXPECT_DOUBLE_EQ(real(c, vr::y), 0.0) << "hold freezes y";
+}
+
+TEST_F(Fmi2Test, GetNeedsInitializationMode) {
+  const fmi2Component c = make();
+  double value = 0.0;
+  EXPECT_EQ(getReal(c, &vr::tau, 1, &value), fmi2Error);
+  EXPECT_TRUE(log.contains("fmi2GetReal: illegal call in state instantiated", fmi2Error));
+}
+
+TEST_F(Fmi2Test, StringsAreEmpty) {
+  const fmi2Component c = ready();
+  auto* getString = fmu.get<fmi2GetStringTYPE>("fmi2GetString");
+  auto* setString = fmu.get<fmi2SetStringTYPE>("fmi2SetString");
+  EXPECT_EQ(getString(c, nullptr, 0, nullptr), fmi2OK);
+  EXPECT_EQ(setString(c, nullptr, 0, nullptr), fmi2OK);
+  const fmi2ValueReference ref = 0;
+  fmi2String text = nullptr;
+  EXPECT_EQ(getString(c, &ref, 1, &text), fmi2Error);
+  EXPECT_TRUE(log.contains("no String variables", fmi2Error));
+}
+
+}  // namespace
+}  // namespace gp::test

@@ -1,0 +1,9 @@
+# Tests through the zipped project FMUs and the master's library, as a user's tool runs them.
+if(NOT TARGET ExternalGearPump_fmu)
+  return()
+endif()
+add_executable(pump_fmu_tests test_pump_physics.cpp test_pump_interface.cpp)
+target_link_libraries(pump_fmu_tests PRIVATE fmumaster_lib GTest::gtest_main)
+target_compile_definitions(pump_fmu_tests PRIVATE GP_FMU_DIR="${GP_FMU_OUTPUT_DIR}")
+add_dependencies(pump_fmu_tests ExternalGearPump_fmu)
+gtest_discover_tests(pump_fmu_tests TEST_PREFIX "fmu." DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)

@@ -1,0 +1,84 @@
+// Drives the zipped ExternalGearPump.fmu through the bundled master's library, as any FMI
+// tool would: extraction, description, dlopen, the FMI calls. Values are set and read by
+// variable name.
+#pragma once
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "fmu.hpp"
+#include "slave.hpp"
+
+namespace pumptest {
+
+inline const fmumaster::Fmu& pumpFmu() {
+  // One extraction per test process; tests only read it.
+  static const fmumaster::Fmu fmu{std::filesystem::path(GP_FMU_DIR) / "ExternalGearPump.fmu"};
+  return fmu;
+}
+
+class PumpInstance {
+ public:
+  explicit PumpInstance(const std::string& name = "pump") {
+    fmumaster::SlaveOptions options;
+    options.instanceName = name;
+    options.logSink = [this](const fmumaster::LogMessage& m) { log += m.message + "\n"; };
+    slave_ = std::make_unique<fmumaster::Slave>(pumpFmu(), options);
+  }
+
+  fmumaster::Slave& slave() { return *slave_; }
+  std::string log;
+
+  const fmumaster::ScalarVariable& variable(const std::string& name) const {
+    const auto* v = pumpFmu().description().findVariable(name);
+    if (!v) throw std::runtime_error("no variable " + name);
+    return *v;
+  }
+  void set(const std::string& name, double value) {
+    const auto& v = variable(name);
+    const fmi2ValueReference vr = v.valueReference;
+    if (v.type == fmumaster::VariableType::Integer) {
+      const fmi2Integer i = static_cast<fmi2Integer>(std::lround(value));
+      slave_->setInteger({&vr, 1}, {&i, 1});
+    } else {
+      slave_->setReal({&vr, 1}, {&value, 1});
+    }
+  }
+  double get(const std::string& name) {
+    const auto& v = variable(name);
+    const fmi2ValueReference vr = v.valueReference;
+    if (v.type == fmumaster::VariableType::Integer) {
+      fmi2Integer i = 0;
+      slave_->getInteger({&vr, 1}, {&i, 1});
+      return i;
+    }
+    double x = 0;
+    slave_->getReal({&vr, 1}, {&x, 1});
+    return x;
+  }
+
+  // setupExperiment, initialization with these start values, exit initialization.
+  void initialize(const std::map<std::string, double>& startValues = {}) {
+    slave_->setupExperiment(std::nullopt, 0.0, std::nullopt);
+    for (const auto& [name, value] : startValues) set(name, value);
+    slave_->enterInitializationMode();
+    slave_->exitInitializationMode();
+  }
+  // Communication steps of kStep up to tEnd. Communication points are always i * kStep,
+  // so runs that reach the same time by different calls see bitwise the same points.
+  static constexpr double kStep = 1e-4;
+  void advance(double tEnd) {
+    const long last = std::lround(tEnd / kStep);
+    for (; steps_ < last; ++steps_) slave_->doStep(static_cast<double>(steps_) * kStep, kStep);
+  }
+  double time() const { return static_cast<double>(steps_) * kStep; }
+
+ private:
+  std::unique_ptr<fmumaster::Slave> slave_;
+  long steps_ = 0;
+};
+
+}  // namespace pumptest

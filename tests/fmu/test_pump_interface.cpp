@@ -1,0 +1,111 @@
+// The ExternalGearPump FMU as a component: independent instances, refusals of bad calls
+// and bad values with messages that name the culprit.
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <vector>
+
+#include "error.hpp"
+#include "pump_fmu.hpp"
+
+using pumptest::PumpInstance;
+
+namespace {
+const std::vector<std::string> kCompared{"outlet.V_flow", "inlet.m_flow", "shaft.torque", "toothSpace.p",
+                                         "performance.meanOutletVolumeFlow"};
+}
+
+TEST(PumpInterface, TwoInstancesWithDifferentParametersEqualEachAlone) {
+  const std::map<std::string, double> a{};
+  const std::map<std::string, double> b{{"clearance.tip", 49.2e-6}, {"shaft.speed", 104.71975511965977}};
+  auto runAlone = [&](const std::map<std::string, double>& start) {
+    PumpInstance pump("alone");
+    pump.initialize(start);
+    pump.advance(0.02);
+    std::vector<double> out;
+    for (const auto& n : kCompared) out.push_back(pump.get(n));
+    return out;
+  };
+  const auto aloneA = runAlone(a), aloneB = runAlone(b);
+  PumpInstance pa("a"), pb("b");
+  pa.initialize(a);
+  pb.initialize(b);
+  for (int i = 0; i < 200; ++i) {  // interleaved steps
+    pa.advance(pa.time() + 1e-4);
+    pb.advance(pb.time() + 1e-4);
+  }
+  for (std::size_t k = 0; k < kCompared.size(); ++k) {
+    EXPECT_EQ(pa.get(kCompared[k]), aloneA[k]) << kCompared[k];  // bitwise
+    EXPECT_EQ(pb.get(kCompared[k]), aloneB[k]) << kCompared[k];
+  }
+  EXPECT_NE(aloneA[0], aloneB[0]);
+}
+
+TEST(PumpInterface, IllegalCallSequenceIsRefusedAndInstanceStaysUsable) {
+  PumpInstance pump;
+  // fmi2DoStep before initialization.
+  try {
+    pump.slave().doStep(0.0, 1e-4);
+    FAIL() << "doStep before initialization was accepted";
+  } catch (const fmumaster::FmuError& e) {
+    EXPECT_EQ(e.status(), fmi2Error);
+    EXPECT_NE(e.lastLogMessage().find("fmi2DoStep"), std::string::npos) << e.lastLogMessage();
+  }
+  pump.initialize();
+  pump.advance(1e-3);
+  // A second initialization in step mode.
+  EXPECT_THROW(pump.slave().enterInitializationMode(), fmumaster::FmuError);
+  pump.advance(2e-3);  // still stepping
+  EXPECT_GT(pump.get("outlet.V_flow"), 0.0);
+  pump.slave().terminate();
+}
+
+TEST(PumpInterface, NanInputIsRefusedWithItsName) {
+  PumpInstance pump;
+  pump.initialize();
+  pump.advance(1e-3);
+  try {
+    pump.set("outlet.p", std::numeric_limits<double>::quiet_NaN());
+    FAIL() << "NaN accepted";
+  } catch (const fmumaster::FmuError& e) {
+    EXPECT_EQ(e.status(), fmi2Error);
+    EXPECT_NE(e.lastLogMessage().find("outlet.p"), std::string::npos) << e.lastLogMessage();
+  }
+  pump.advance(2e-3);  // the refused value changed nothing
+  EXPECT_NEAR(pump.get("outlet.p"), 101e5, 1e-6);
+  pump.slave().terminate();
+}
+
+TEST(PumpInterface, NegativeClearanceIsRefusedWithNameAndRange) {
+  PumpInstance pump;
+  pump.slave().setupExperiment(std::nullopt, 0.0, std::nullopt);
+  pump.slave().enterInitializationMode();
+  try {
+    pump.set("clearance.tip", -1e-6);
+    FAIL() << "negative clearance accepted";
+  } catch (const fmumaster::FmuError& e) {
+    EXPECT_EQ(e.status(), fmi2Error);
+    EXPECT_NE(e.lastLogMessage().find("clearance.tip"), std::string::npos) << e.lastLogMessage();
+    EXPECT_NE(e.lastLogMessage().find("-1e-06"), std::string::npos) << e.lastLogMessage();
+  }
+  pump.slave().exitInitializationMode();  // with the default clearance
+  pump.advance(1e-3);
+  EXPECT_NEAR(pump.get("clearance.tip"), 30.8e-6, 1e-12);
+  pump.slave().terminate();
+}
+
+TEST(PumpInterface, ImpossibleGeometryIsRefusedAtInitialization) {
+  PumpInstance pump;
+  pump.slave().setupExperiment(std::nullopt, 0.0, std::nullopt);
+  pump.slave().enterInitializationMode();
+  pump.set("gear.addendumCoefficient", 1.5);  // within its range, but pointed teeth with this shift
+  pump.set("gear.profileShift1", 1.5);
+  pump.set("gear.profileShift2", 1.5);
+  try {
+    pump.slave().exitInitializationMode();
+    FAIL() << "impossible geometry accepted";
+  } catch (const fmumaster::FmuError& e) {
+    EXPECT_EQ(e.status(), fmi2Error);
+    EXPECT_FALSE(e.lastLogMessage().empty());
+  }
+}

@@ -1,0 +1,63 @@
+# Tests of fmumaster: archive safety, description parsing, inputs and values, and end to
+# end runs through a fixture FMU built here (independent of the project's FMI layer).
+find_package(ZLIB REQUIRED)
+
+# The fixture FMU's binary, and a variant lacking fmi2DoStep for the refusal test.
+foreach(variant master_test_fmu master_test_fmu_nodostep)
+  add_library(${variant} MODULE fixture/master_test_fmu.c)
+  target_include_directories(${variant} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../fmu_src/fmi2/include)
+  set_target_properties(${variant} PROPERTIES PREFIX "" C_STANDARD 11
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fixture)
+endforeach()
+target_compile_definitions(master_test_fmu_nodostep PRIVATE MASTER_TEST_OMIT_DOSTEP)
+
+add_executable(fmumaster_tests
+  test_archive.cpp test_model_description.cpp test_values.cpp test_simulate.cpp)
+target_link_libraries(fmumaster_tests PRIVATE fmumaster_lib GTest::gtest_main ZLIB::ZLIB)
+target_compile_definitions(fmumaster_tests PRIVATE
+  MASTER_TEST_FMU_BINARY="$<TARGET_FILE:master_test_fmu>"
+  MASTER_TEST_FMU_NODOSTEP_BINARY="$<TARGET_FILE:master_test_fmu_nodostep>")
+add_dependencies(fmumaster_tests master_test_fmu master_test_fmu_nodostep)
+gtest_discover_tests(fmumaster_tests TEST_PREFIX "master." DISCOVERY_TIMEOUT 30)
+
+# End to end through the command line on the project's own FMUs, when they are built here.
+# add_test has no DEPENDS, so a setup test brings the FMU and fmumaster up to date first
+# (a no-op after a full build); the lock keeps two such builds from running at once.
+function(fmumaster_fmu_fixture id)
+  add_test(NAME fmumaster.build.${id}
+    COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target ${id}_fmu fmumaster)
+  set_tests_properties(fmumaster.build.${id} PROPERTIES
+    FIXTURES_SETUP fmu_${id} RESOURCE_LOCK fmumaster_build TIMEOUT 1800)
+endfunction()
+if(TARGET FirstOrderTest_fmu)
+  add_test(NAME fmumaster.simulate.FirstOrderTest
+    COMMAND ${CMAKE_COMMAND} -DFMUMASTER=$<TARGET_FILE:fmumaster> -DFMU=${GP_FMU_OUTPUT_DIR}/FirstOrderTest.fmu
+            -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/FirstOrderTest_out.csv -DSTOP_TIME=0.5
+            "-DHEADER_REGEX=^time,y,e,steps$" -DMIN_ROWS=50
+            "-DEXTRA_ARGS=--start-value;tau;0.1;--start-value;u;1"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_simulate.cmake)
+  add_test(NAME fmumaster.info.FirstOrderTest COMMAND fmumaster info ${GP_FMU_OUTPUT_DIR}/FirstOrderTest.fmu)
+  set_tests_properties(fmumaster.info.FirstOrderTest PROPERTIES PASS_REGULAR_EXPRESSION "omega_c.*rad/s \\(rpm\\)")
+  fmumaster_fmu_fixture(FirstOrderTest)
+  set_tests_properties(fmumaster.simulate.FirstOrderTest fmumaster.info.FirstOrderTest PROPERTIES
+    FIXTURES_REQUIRED fmu_FirstOrderTest)
+
+  # Library-level checks against the exact solution of the first-order lag.
+  add_executable(fmumaster_first_order_tests test_first_order.cpp)
+  target_link_libraries(fmumaster_first_order_tests PRIVATE fmumaster_lib GTest::gtest_main)
+  target_compile_definitions(fmumaster_first_order_tests PRIVATE
+    FIRST_ORDER_TEST_FMU="${GP_FMU_OUTPUT_DIR}/FirstOrderTest.fmu")
+  add_dependencies(fmumaster_first_order_tests FirstOrderTest_fmu)
+  gtest_discover_tests(fmumaster_first_order_tests TEST_PREFIX "master." DISCOVERY_TIMEOUT 30)
+endif()
+
+if(TARGET ExternalGearPump_fmu)
+  add_test(NAME fmumaster.simulate.ExternalGearPump
+    COMMAND ${CMAKE_COMMAND} -DFMUMASTER=$<TARGET_FILE:fmumaster> -DFMU=${GP_FMU_OUTPUT_DIR}/ExternalGearPump.fmu
+            -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/ExternalGearPump_out.csv -DSTOP_TIME=0.01
+            "-DHEADER_REGEX=^time,.+" -DMIN_ROWS=2
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_simulate.cmake)
+  fmumaster_fmu_fixture(ExternalGearPump)
+  set_tests_properties(fmumaster.simulate.ExternalGearPump PROPERTIES
+    TIMEOUT 600 FIXTURES_REQUIRED fmu_ExternalGearPump)
+endif()

@@ -1,0 +1,33 @@
+# Runs `fmumaster simulate` on an FMU and checks the exit code and the CSV it writes:
+#   cmake -DFMUMASTER=... -DFMU=... -DOUTPUT=... -DSTOP_TIME=... -DHEADER_REGEX=...
+#         -DMIN_ROWS=... [-DEXTRA_ARGS=a;b;c] -P run_simulate.cmake
+foreach(var FMUMASTER FMU OUTPUT STOP_TIME HEADER_REGEX MIN_ROWS)
+  if(NOT DEFINED ${var})
+    message(FATAL_ERROR "run_simulate.cmake: ${var} not set")
+  endif()
+endforeach()
+file(REMOVE ${OUTPUT})
+execute_process(
+  COMMAND ${FMUMASTER} simulate ${FMU} --stop-time ${STOP_TIME} --output-file ${OUTPUT} ${EXTRA_ARGS}
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "fmumaster exited with ${rc}\nstdout:\n${out}\nstderr:\n${err}")
+endif()
+if(NOT EXISTS ${OUTPUT})
+  message(FATAL_ERROR "no output file ${OUTPUT}")
+endif()
+file(STRINGS ${OUTPUT} lines)
+list(LENGTH lines count)
+list(GET lines 0 header)
+if(NOT header MATCHES "${HEADER_REGEX}")
+  message(FATAL_ERROR "unexpected header: ${header} (expected ${HEADER_REGEX})")
+endif()
+math(EXPR rows "${count} - 1")
+if(rows LESS ${MIN_ROWS})
+  message(FATAL_ERROR "only ${rows} data rows, expected at least ${MIN_ROWS}")
+endif()
+list(GET lines 1 first)
+if(NOT first MATCHES "^0,")
+  message(FATAL_ERROR "first row does not start at t = 0: ${first}")
+endif()
+message(STATUS "fmumaster simulate ${FMU}: ${rows} rows, header ${header}")

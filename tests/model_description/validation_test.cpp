@@ -1,0 +1,116 @@
+// The table is checked against the FMI 2.0 rules; every error names the variable.
+#include "model_description/validation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <functional>
+#include <limits>
+
+#include "model_description/xml_writer.hpp"
+#include "sample_model.hpp"
+
+namespace gp::md {
+namespace {
+
+// The message of the InvalidModelInfo thrown for the edited sample, or "" if none.
+std::string errorAfter(const std::function<void(ModelInfo&)>& edit) {
+  ModelInfo info = test::sampleModel();
+  edit(info);
+  try {
+    generateModelDescription(info);
+  } catch (const InvalidModelInfo& e) {
+    return e.what();
+  }
+  return {};
+}
+
+Variable& named(ModelInfo& info, const std::string& name) {
+  return info.variables.at(info.indexOf(name).value());
+}
+
+TEST(Validation, TheSampleIsValid) { EXPECT_EQ(errorAfter([](ModelInfo&) {}), ""); }
+
+TEST(Validation, IllegalCausalityVariabilityCombinations) {
+  EXPECT_EQ(errorAfter([](ModelInfo& i) { named(i, "fluid.T_ref").variability = Variability::continuous; }),
+            "variable 'fluid.T_ref': causality=parameter with variability=continuous is not allowed");
+  EXPECT_EQ(errorAfter([](ModelInfo& i) { named(i, "inlet.p").variability = Variability::constant; }),
+            "variable 'inlet.p': causality=input with variability=constant is not allowed");
+  EXPECT_EQ(errorAfter([](ModelInfo& i) { named(i, "outlet.V_flow").variability = Variability::fixed; }),
+            "variable 'outlet.V_flow': causality=output with variability=fixed is not allowed");
+  EXPECT_EQ(errorAfter([](ModelInfo& i) {
+              named(i, "geometry.displacement").variability = Variability::discrete;
+            }),
+            "variable 'geometry.displacement': causality=calculatedParameter with "
+            "variability=discrete is not allowed");
+  EXPECT_EQ(errorAfter([](ModelInfo& i) { named(i, "state.revolutions").variability = Variability::continuous; }),
+            "variable 'state.revolutions': only Real variables can be continuous");
+}
+
+TEST(Validation, IllegalInitial) {
+  EXPECT_EQ(errorAfter([](ModelInfo& i) { named(i, "inlet.p").initial = Initial::exact; }),
+            "variable 'inlet.p': initial is not allowed for causality=input with "
+            "variability=continuous");
+  EXPECT_EQ(errorAfter([](ModelInfo& i) { named(i, "gear.z").initial = Initial::calculated; }),
+            "variable 'gear.z': initial=calculated is not allowed for causality=parameter with "
+            "variability=fixed");
+  EXPECT_EQ(errorAfter([](ModelInfo& i) {
+              named(i, "geometry.displacement").initial = Initial::exact;
+            }).find("variable 'geometry.displacement': initial=exact"),
+            0u);
+}
+
+TEST(Validation, StartValues) {
+  EXPECT_EQ(errorAfter([](ModelInfo& i) { named(i, "shaft.speed").hasStart = false; }),
+            "variable 'shaft.speed': needs a start value (input, or initial exact/approx)");
+  EXPECT_EQ(errorAfter([](ModelInfo& i) { named(i, "gear.z").start = 50; }),
+            "variable 'gear.z': start is above max");
+  EXPECT_EQ(errorAfter([](ModelInfo& i) { named(i, "gear.z").start = 12.5; }),
+            "variable 'gear.z': start must be a 32-bit integer");
+  EXPECT_EQ(errorAfter([](ModelInfo& i) { named(i, "inlet.p").start = -1; }),
+            "variable 'inlet.p': start is below min");
+  EXPECT_EQ(errorAfter([](ModelInfo& i) { named(i, "inlet.p").start = std::numeric_limits<double>::infinity(); }),
+            "variable 'inlet.p': start is not finite");
+  EXPECT_EQ(errorAfter([](ModelInfo& i) { named(i, "model.thermal").min = 0; }),
+            "variable 'model.thermal': a Boolean has no min or max");
+}
+
+TEST(Validation, Units) {
+  EXPECT_EQ(errorAfter([](ModelInfo& i) { named(i, "inlet.p").unit = "psi"; }),
+            "variable 'inlet.p': unknown unit 'psi' (see units.hpp)");
+  EXPECT_EQ(errorAfter([](ModelInfo& i) { named(i, "inlet.p").displayUnit = "rpm"; }),
+            "variable 'inlet.p': unit 'Pa' has no display unit 'rpm'");
+  EXPECT_EQ(errorAfter([](ModelInfo& i) { named(i, "gear.z").unit = "rad"; }),
+            "variable 'gear.z': only Real variables have units");
+}
+
+TEST(Validation, NamesReferencesAndDependencies) {
+  EXPECT_EQ(errorAfter([](ModelInfo& i) { i.variables[1].name = "shaft.speed"; }),
+            "variable 'shaft.speed': name is used twice");
+  EXPECT_EQ(errorAfter([](ModelInfo& i) { named(i, "outlet.V_flow").dependsOn = {"gear.z"}; }),
+            "variable 'outlet.V_flow': dependsOn names 'gear.z', which is not an input");
+  EXPECT_EQ(errorAfter([](ModelInfo& i) { named(i, "outlet.V_flow").dependsOn = {"nope"}; }),
+            "variable 'outlet.V_flow': dependsOn names unknown variable 'nope'");
+  EXPECT_EQ(errorAfter([](ModelInfo& i) { named(i, "inlet.p").dependsOn = {"shaft.speed"}; }),
+            "variable 'inlet.p': only outputs may list dependsOn");
+  EXPECT_EQ(errorAfter([](ModelInfo& i) { i.variables.back().valueReference = 42; })
+                .find("valueReference out of sequence"),
+            std::string("variable 'internal.theta': ").size());
+  EXPECT_EQ(errorAfter([](ModelInfo& i) { i.modelIdentifier = "Sample-Pump"; }),
+            "modelIdentifier 'Sample-Pump' is not a C identifier");
+}
+
+TEST(Validation, EffectiveInitialDefaults) {
+  const ModelInfo info = test::sampleModel();
+  EXPECT_EQ(effectiveInitial(info.variables[0]), Initial::unset);  // input
+  EXPECT_EQ(effectiveInitial(*std::find_if(info.variables.begin(), info.variables.end(),
+                                           [](const Variable& v) { return v.name == "gear.z"; })),
+            Initial::exact);
+  EXPECT_EQ(effectiveInitial(info.variables[info.indexOf("outlet.V_flow").value()]),
+            Initial::calculated);
+  EXPECT_FALSE(hasStartInDescription(info.variables[info.indexOf("outlet.V_flow").value()]));
+  EXPECT_TRUE(hasStartInDescription(info.variables[info.indexOf("performance.eta").value()]));
+}
+
+}  // namespace
+}  // namespace gp::md

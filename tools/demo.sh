@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# The main job: installs what is missing, builds and packages the FMUs, then simulates the
+# default ExternalGearPump (2000 rpm, 1 -> 101 bar, ISO VG 46 at 50 degC) through fmumaster
+# and prints a summary. Output files land in build/demo/.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+"$root/tools/build.sh"
+
+out="$root/build/demo"
+mkdir -p "$out"
+fmu="$root/build/fmus/ExternalGearPump.fmu"
+csv="$out/external_gear_pump.csv"
+master="$root/build/bin/fmumaster"
+
+"$master" info "$fmu" > "$out/external_gear_pump_info.txt"
+variables=(inlet.V_flow outlet.V_flow inlet.m_flow outlet.m_flow shaft.torque toothSpace.p toothSpace.psi
+  performance.volumetricEfficiency performance.hydromechanicalEfficiency performance.totalEfficiency
+  performance.meanOutletVolumeFlow performance.meanInletMassFlow performance.meanOutletMassFlow
+  performance.meanTorque performance.meanShaftPower performance.completedRevolutions
+  losses.meanTipLeakage losses.meanLateralLeakage losses.meanDrainLeakage)
+args=()
+for v in "${variables[@]}"; do args+=(--output-variable "$v"); done
+
+echo "Simulating $fmu for 0.1 s (3.3 revolutions) with a 1e-4 s communication step ..."
+start=$(date +%s.%N)
+"$master" simulate "$fmu" --stop-time 0.1 --output-interval 1e-4 --output-file "$csv" "${args[@]}"
+end=$(date +%s.%N)
+
+awk -F, -v wall="$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')" -v csv="$csv" '
+  NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
+  { for (i = 1; i <= NF; i++) last[i] = $i; t = $1 }
+  END {
+    printf "\nExternalGearPump at 2000 rpm, inlet 1 bar, outlet 101 bar, ISO VG 46 at 50 degC\n"
+    printf "  (means over the last complete revolution, %d revolutions simulated)\n", last[col["performance.completedRevolutions"]]
+    printf "  mean outlet flow            %8.3f L/min\n", last[col["performance.meanOutletVolumeFlow"]] * 60000
+    printf "  mean shaft torque           %8.3f N.m\n", last[col["performance.meanTorque"]]
+    printf "  mean shaft power            %8.1f W\n", last[col["performance.meanShaftPower"]]
+    printf "  volumetric efficiency       %8.2f %%\n", 100 * last[col["performance.volumetricEfficiency"]]
+    printf "  hydromechanical efficiency  %8.2f %%\n", 100 * last[col["performance.hydromechanicalEfficiency"]]
+    printf "  total efficiency            %8.2f %%\n", 100 * last[col["performance.totalEfficiency"]]
+    printf "  leakage tip / lateral / drain %6.3f / %.3f / %.3f L/min\n", last[col["losses.meanTipLeakage"]] * 60000,
+      last[col["losses.meanLateralLeakage"]] * 60000, last[col["losses.meanDrainLeakage"]] * 60000
+    printf "  mass balance in/out         %8.5f / %.5f kg/s\n", last[col["performance.meanInletMassFlow"]], last[col["performance.meanOutletMassFlow"]]
+    printf "  wall time                   %8.2f s for %.3f s simulated (real-time factor %.2f)\n", wall, t, t / wall
+    printf "\nTime series: %s\n", csv
+  }' "$csv"
+echo "Variables and parameters: $out/external_gear_pump_info.txt"

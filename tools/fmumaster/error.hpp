@@ -1,0 +1,34 @@
+// Error types of the master. A plain Error is a problem of the FMU file or of the user's
+// options; FmuError is a failed FMI call and carries what a user needs to diagnose it.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+#include "fmi2FunctionTypes.h"
+
+namespace fmumaster {
+
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+const char* statusName(fmi2Status status) noexcept;
+
+class FmuError : public Error {
+ public:
+  FmuError(std::string function, fmi2Status status, std::string lastLogMessage);
+
+  const std::string& function() const noexcept { return function_; }
+  fmi2Status status() const noexcept { return status_; }
+  // The FMU's last log message before the failure, often the only explanation it gives.
+  const std::string& lastLogMessage() const noexcept { return lastLogMessage_; }
+
+ private:
+  std::string function_;
+  fmi2Status status_;
+  std::string lastLogMessage_;
+};
+
+}  // namespace fmumaster
