@@ -20,6 +20,7 @@ ExternalGearPump::ExternalGearPump(const ExternalGearPumpParameters& parameters)
   options.maximumStep = parameters_.solver.maximumStep;
   options.jacobianEvaluationInterval = parameters_.solver.jacobianInterval;
   options.linearSolverSetupInterval = parameters_.solver.setupInterval;
+  options.maximumOrder = parameters_.solver.maximumOrder;
   // Quadratures are checked relative to their own growth; a tiny absolute floor.
   options.quadratureRelativeTolerance = 0.1 * parameters_.solver.relativeTolerance;
   options.quadratureAbsoluteTolerance = 1e-14;

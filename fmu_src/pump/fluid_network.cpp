@@ -31,6 +31,9 @@ FluidNetwork::FluidNetwork(const ExternalGearPumpParameters& parameters, const P
     // fluid layer and no appreciable shear).
     lateralFaceInertia_[g] = 0.5 * kPi * (std::pow(rf, 4) - std::pow(rs, 4)) +
                              0.5 * 0.5 * kPi * (std::pow(ra, 4) - std::pow(rf, 4));
+    const double h = parameters.clearance.lateral;
+    const int z = g == 0 ? kinematics.teeth(0) : kinematics.teeth(1);
+    drainFactor_[g] = 2.0 * radialGapMassFlow(1.0, 1.0, 2.0 * kPi / z, h, rs, rf, 1.0, 0.0);
   }
   state_.resize(static_cast<std::size_t>(layout_.size()));
   samples_.resize(static_cast<std::size_t>(layout_.teeth1 + layout_.teeth2));
@@ -49,7 +52,6 @@ void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<c
   const double b = geometry_.parameters.faceWidth;
   const double hTip = parameters_.clearance.tip;
   const double hLat = parameters_.clearance.lateral;
-  const double rs = parameters_.casing.shaftRadius;
 
   for (int k = 0; k < L.size(); ++k) state_[k] = fluid_.at(p[k], temperature);
   std::vector<double>::size_type idx = 0;
@@ -74,7 +76,9 @@ void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<c
     }
   };
   auto connectOrifice = [&](int a, int c, double area) {
-    if (area <= 0.0) return;
+    // Below a square micrometre an opening carries nothing measurable; skipping it keeps the
+    // sealed tooth spaces (areas ~1e-20 from the interpolation) cheap.
+    if (area <= 1e-12) return;
     const double rho = 0.5 * (state_[a].density + state_[c].density);
     const double nu = 0.5 * (state_[a].kinematicViscosity + state_[c].kinematicViscosity);
     const double pcr = transitionPressure(area, rho, nu);
@@ -106,7 +110,7 @@ void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<c
       const double sealWidth = b * s.leadingTipSealFraction;
       const double tipLand = d.tipLandThickness[g];
       const double tipSpeed = omega * ra;
-      const double mTip = couettePoiseuilleMassFlow(rho, mu, sealWidth, hTip, tipLand, p[ahead], p[k], tipSpeed);
+      const double mTip = sealWidth <= 0.0 ? 0.0 : couettePoiseuilleMassFlow(rho, mu, sealWidth, hTip, tipLand, p[ahead], p[k], tipSpeed);
       const double gTip = hTip > 0 ? rho * sealWidth * hTip * hTip * hTip / (12.0 * mu * tipLand) : 0.0;
       transfer(ahead, k, mTip, gTip);
       out.tipLeakage += mTip / rho;
@@ -129,9 +133,10 @@ void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<c
         const int drain = L.inletChamber();
         const double rhoD = 0.5 * (state_[k].density + state_[drain].density);
         const double muD = 0.5 * (state_[k].dynamicViscosity + state_[drain].dynamicViscosity);
-        const double mDrain = 2.0 * radialGapMassFlow(rhoD, muD, 2.0 * kPi / z, hLat, rs, rf, p[k], p[drain]);
-        const double gDrain = 2.0 * radialGapMassFlow(rhoD, muD, 2.0 * kPi / z, hLat, rs, rf, 1.0, 0.0);
-        transfer(k, drain, mDrain, gDrain);
+        // radialGapMassFlow through both gaps, its geometry precomputed in drainFactor_.
+        const double gDrain = drainFactor_[g] * rhoD / muD;
+        transfer(k, drain, gDrain * (p[k] - p[drain]), gDrain);
+        const double mDrain = gDrain * (p[k] - p[drain]);
         out.drainLeakage += mDrain / rhoD;
       }
 

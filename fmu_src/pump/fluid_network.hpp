@@ -72,6 +72,9 @@ class FluidNetwork {
   double outletPortArea_ = 0;
   // Polar second moment of the solid lateral face of each gear (for the viscous face torque).
   std::array<double, 2> lateralFaceInertia_{};
+  // Geometric part of the drain conductance of one TSV through both lateral gaps:
+  // 2 (2 pi / z) h^3 / (12 ln(r_f / r_s)); multiply by rho / mu.
+  std::array<double, 2> drainFactor_{};
   // Scratch per evaluation, sized once: no allocation in the right-hand side.
   mutable std::vector<FluidState> state_;
   mutable std::vector<ToothSpaceSample> samples_;

@@ -38,6 +38,7 @@ struct SolverParameters {
   // decades within a few degrees of shaft angle (measured: 5/5 is fastest).
   long jacobianInterval = 5;                // steps between Jacobian evaluations
   long setupInterval = 5;                   // steps between linear solver setups
+  int maximumOrder = 5;                     // of the BDF formulas
 };
 
 struct ExternalGearPumpParameters {

@@ -18,6 +18,12 @@ target_compile_definitions(gp_fmi2_tests PRIVATE
   GP_FIXTURE_SO="${fixture_dir}/binaries/linux64/FirstOrderTest.so"
   GP_FIXTURE_DIR="${fixture_dir}"
   GP_FIXTURE_FMU="$<TARGET_PROPERTY:FirstOrderTest_fmu,GP_FMU_FILE>"
-  GP_CMAKE_COMMAND="${CMAKE_COMMAND}")
+  GP_CMAKE_COMMAND="${CMAKE_COMMAND}"
+  GP_FMU_OUTPUT_DIR="${GP_FMU_OUTPUT_DIR}")
 add_dependencies(gp_fmi2_tests FirstOrderTest_fmu)
+# The binary audit covers every FMU the build stages, the pump FMUs included.
+get_property(gp_fmu_ids GLOBAL PROPERTY GP_FMU_IDENTIFIERS)
+foreach(id IN LISTS gp_fmu_ids)
+  add_dependencies(gp_fmi2_tests ${id}_fmu)
+endforeach()
 gtest_discover_tests(gp_fmi2_tests DISCOVERY_MODE PRE_TEST)

@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
+#include <vector>
 #include <set>
 #include <sstream>
 #include <string>
@@ -39,36 +41,57 @@ const std::set<std::string> kFmi2Functions = {
     "fmi2CancelStep", "fmi2GetStatus", "fmi2GetRealStatus", "fmi2GetIntegerStatus",
     "fmi2GetBooleanStatus", "fmi2GetStringStatus"};
 
+// Every FMU binary staged by the build (the fixture and the project's pump FMUs).
+std::vector<std::string> stagedBinaries() {
+  namespace fs = std::filesystem;
+  std::vector<std::string> binaries;
+  for (const fs::directory_entry& fmu : fs::directory_iterator(GP_FMU_OUTPUT_DIR)) {
+    const fs::path dir = fmu.path() / "binaries" / "linux64";
+    if (!fmu.is_directory() || !fs::exists(dir)) continue;
+    for (const fs::directory_entry& so : fs::directory_iterator(dir))
+      if (so.path().extension() == ".so") binaries.push_back(so.path().string());
+  }
+  return binaries;
+}
+
 TEST(FmuBinary, ExportsExactlyTheFmi2Functions) {
   ASSERT_EQ(kFmi2Functions.size(), 34u);
   if (!haveTool("nm")) GTEST_SKIP() << "nm not installed";
-  std::istringstream lines(run("nm -D --defined-only '" GP_FIXTURE_SO "'"));
-  std::set<std::string> exported;
-  std::string line;
-  while (std::getline(lines, line)) {
-    std::istringstream fields(line);
-    std::string address, type, name;
-    if (fields >> address >> type >> name) exported.insert(name.substr(0, name.find('@')));
+  const auto binaries = stagedBinaries();
+  ASSERT_FALSE(binaries.empty());
+  for (const std::string& so : binaries) {
+    std::istringstream lines(run("nm -D --defined-only '" + so + "'"));
+    std::set<std::string> exported;
+    std::string line;
+    while (std::getline(lines, line)) {
+      std::istringstream fields(line);
+      std::string address, type, name;
+      if (fields >> address >> type >> name) exported.insert(name.substr(0, name.find('@')));
+    }
+    EXPECT_EQ(exported, kFmi2Functions) << so;
   }
-  EXPECT_EQ(exported, kFmi2Functions);
 }
 
 TEST(FmuBinary, NeedsOnlyTheCLibrary) {
   if (!haveTool("readelf")) GTEST_SKIP() << "readelf not installed";
-  std::istringstream lines(run("readelf -d '" GP_FIXTURE_SO "'"));
   const std::set<std::string> allowed = {"libc.so.6", "libm.so.6", "ld-linux-x86-64.so.2"};
-  std::string line;
-  int needed = 0;
-  while (std::getline(lines, line)) {
-    if (line.find("(NEEDED)") == std::string::npos) continue;
-    const auto open = line.find('[');
-    const auto close = line.find(']');
-    ASSERT_NE(open, std::string::npos);
-    const std::string library = line.substr(open + 1, close - open - 1);
-    EXPECT_TRUE(allowed.count(library)) << "unexpected dependency " << library;
-    ++needed;
+  const auto binaries = stagedBinaries();
+  ASSERT_FALSE(binaries.empty());
+  for (const std::string& so : binaries) {
+    std::istringstream lines(run("readelf -d '" + so + "'"));
+    std::string line;
+    int needed = 0;
+    while (std::getline(lines, line)) {
+      if (line.find("(NEEDED)") == std::string::npos) continue;
+      const auto open = line.find('[');
+      const auto close = line.find(']');
+      ASSERT_NE(open, std::string::npos);
+      const std::string library = line.substr(open + 1, close - open - 1);
+      EXPECT_TRUE(allowed.count(library)) << so << ": unexpected dependency " << library;
+      ++needed;
+    }
+    EXPECT_GT(needed, 0) << so;
   }
-  EXPECT_GT(needed, 0);
 }
 
 TEST(FmuArchive, HoldsTheStandardLayoutWithRelativeEntries) {

@@ -9,7 +9,8 @@
 namespace gp::pump::geometry {
 namespace {
 constexpr double kPi = std::numbers::pi;
-constexpr double kDividingInset = 0.02;  // of the base pitch
+constexpr double kDividingInset = 0.06;  // of the base pitch
+constexpr double kCuspLeg = 0.25;        // radical-line legs at the cusps, of the height to the path ends
 
 void require(bool ok, const std::string& parameter, const std::string& reason) {
   if (!ok) throw std::invalid_argument(parameter + ": " + reason);
@@ -137,9 +138,11 @@ GearPairGeometry makeGearPairGeometry(const GearPairParameters& p) {
     // put a kink into dV/dpsi. Contacts within that inset of the ends of the path are a
     // hair off the division (crevice volumes of order (inset p_b)^2, negligible).
     const double inset = kDividingInset * kPi * g1.transverseModule * std::cos(alphaT);
-    g.dividingLine = {Vec2{xd, -h}, t1 + (lStart + inset) * u, t1 + (lEnd - inset) * u, Vec2{xd, h}};
-    require(g.dividingLine[1].y > -h && g.dividingLine[2].y < h && g.dividingLine[1].y < g.dividingLine[2].y,
-            "addendumCoefficient", "the path of contact leaves the overlap of the bores");
+    const Vec2 start = t1 + (lStart + inset) * u, end = t1 + (lEnd - inset) * u;
+    require(start.y > -h && end.y < h && start.y < end.y, "addendumCoefficient",
+            "the path of contact leaves the overlap of the bores");
+    const double yLow = -h + kCuspLeg * (start.y + h), yHigh = h - kCuspLeg * (h - end.y);
+    g.dividingLine = {Vec2{xd, -h}, Vec2{xd, yLow}, start, end, Vec2{xd, yHigh}, Vec2{xd, h}};
   }
   // The sealing arc must hold at least one full tooth pitch to separate inlet and outlet.
   require(p.casingSealEnd - p.casingSealStart > 2.0 * 2.0 * kPi / std::min(z[0], z[1]), "casingSealEnd",

@@ -12,6 +12,8 @@
 
 namespace gp::pump::geometry {
 
+inline constexpr int kDividingPoints = 6;
+
 struct GearPairGeometry {
   std::array<ToothProfile, 2> gear;  // transverse profiles, [0] drive, [1] driven
   double centreDistance = 0;
@@ -35,11 +37,14 @@ struct GearPairGeometry {
   // The driven gear lags: otherPhase[0] = -backlash / (2 r_w2), otherPhase[1] = +backlash / (2 r_w1).
   std::array<double, 2> otherPhase{};
   // Division of the fluid between the two gears' tooth spaces, global frame: the polyline
-  // bottom bore cusp -> line of action where the driven tip circle cuts it (start of
-  // contact) -> line of action where the drive tip circle cuts it (end of contact) -> top
-  // bore cusp. Every flank contact lies on its middle segment, so the division passes
-  // through every contact point; the drive gear's fluid lies left of it (smaller x).
-  std::array<Vec2, 4> dividingLine{};
+  // bottom bore cusp -> up the radical line of the bores -> line of action near where the
+  // driven tip circle cuts it (start of contact) -> line of action near where the drive tip
+  // circle cuts it (end of contact) -> radical line -> top bore cusp. Every flank contact
+  // (but those within a small inset of the ends of the path) lies on its middle segment,
+  // so the division passes through the contact points; the drive gear's fluid lies left of
+  // it (smaller x). No vertex lies on a tip circle (tip corners passing a vertex would
+  // put kinks into dV/dpsi): the cusps are not vertices (straight radical line through them).
+  std::array<Vec2, kDividingPoints> dividingLine{};
 };
 
 // Validates and derives; throws std::invalid_argument("<parameter>: reason").

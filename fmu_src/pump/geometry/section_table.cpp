@@ -53,7 +53,7 @@ double meshContactRatio(const std::vector<double>& gaps, double expectedStart, d
 SectionTable sampleSection(const GearPairParameters& p, const GearPairGeometry& pair, int gear) {
   const ToothProfile& own = pair.gear[gear];
   const ToothProfile& other = pair.gear[1 - gear];
-  std::array<Vec2, 4> dividing = pair.dividingLine;
+  std::array<Vec2, kDividingPoints> dividing = pair.dividingLine;
   if (gear == 1)  // the driven gear's section frame is the global frame mirrored x -> a - x
     for (Vec2& v : dividing) v.x = pair.centreDistance - v.x;
   const ToothSpaceSection section(own, other, pair.centreDistance, pair.boreRadius[gear], pair.boreRadius[1 - gear],

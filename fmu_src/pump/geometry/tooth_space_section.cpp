@@ -21,7 +21,7 @@ std::vector<Vec2> rotated(const std::vector<Vec2>& pts, double angle) {
 
 ToothSpaceSection::ToothSpaceSection(const ToothProfile& own, const ToothProfile& other, double centreDistance,
                                      double ownBoreRadius, double otherBoreRadius, double otherPhase,
-                                     const std::array<Vec2, 4>& dividing, const OutlineResolution& resolution)
+                                     const std::array<Vec2, kDividingPoints>& dividing, const OutlineResolution& resolution)
     : own_(own),
       other_(other),
       centreDistance_(centreDistance),
@@ -41,16 +41,18 @@ ToothSpaceSection::ToothSpaceSection(const ToothProfile& own, const ToothProfile
     return HalfPlane{{d.y, -d.x}, d.y * p.x - d.x * p.y};
   };
   const HalfPlane radical{{1.0, 0.0}, dividingLine_};
+  constexpr int last = kDividingPoints - 1;
   bands_[0] = {below(dividing[0].y), radical};
-  for (int k = 0; k < 3; ++k) bands_[k + 1] = {above(dividing[k].y), below(dividing[k + 1].y), leftOf(dividing[k], dividing[k + 1])};
-  bands_[4] = {above(dividing[3].y), radical};
+  for (int k = 0; k < last; ++k)
+    bands_[k + 1] = {above(dividing[k].y), below(dividing[k + 1].y), leftOf(dividing[k], dividing[k + 1])};
+  bands_[last + 1] = {above(dividing[last].y), radical};
   maxDividingX_ = minDividingX_ = dividingLine_;
   for (const Vec2& p : dividing) {
     maxDividingX_ = std::max(maxDividingX_, p.x);
     minDividingX_ = std::min(minDividingX_, p.x);
   }
   // D seen from the own centre: angles increase from -cuspAngle to +cuspAngle.
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < last; ++k) {
     const Vec2 p = dividing[k], q = dividing[k + 1];
     const Vec2 d = q - p;
     Vec2 n{d.y, -d.x};  // points to the right (away from the own centre, on the left)
@@ -59,7 +61,7 @@ ToothSpaceSection::ToothSpaceSection(const ToothProfile& own, const ToothProfile
     polar_[k] = {std::atan2(p.y, p.x), std::atan2(q.y, q.x), std::atan2(n.y, n.x), dot(n, p)};
   }
   polar_[0].from = -cuspAngle_;
-  polar_[2].to = cuspAngle_;
+  polar_[last - 1].to = cuspAngle_;
   spaceOutline_ = toothSpaceOutline(own, resolution);
   ownSolidSector_.push_back({0.0, 0.0});
   ownSolidSector_.insert(ownSolidSector_.end(), spaceOutline_.points.begin(), spaceOutline_.points.end());

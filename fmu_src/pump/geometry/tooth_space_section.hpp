@@ -28,7 +28,7 @@
 // contact point lies on the far side of the line of action from its own centre (involute
 // convexity), so the crevices on either side of a contact go to the TSVs of the chambers
 // they belong to and no TSV holds fluid of two chambers (separated by a contact). The
-// own side is non-convex; it is handled as five horizontal bands, each convex.
+// own side is non-convex; it is handled as horizontal bands, each convex.
 // The three areas are exact for the polygons of gear_outline.hpp and the analytic first
 // term; the result is C1 in psi.
 #pragma once
@@ -37,6 +37,7 @@
 #include <vector>
 
 #include "pump/geometry/gear_outline.hpp"
+#include "pump/geometry/gear_pair_geometry.hpp"
 #include "pump/geometry/involute_profile.hpp"
 #include "pump/geometry/planar.hpp"
 
@@ -55,7 +56,7 @@ class ToothSpaceSection {
   // dividing: D in this section frame, bottom to top (the global polyline of
   // GearPairGeometry for the drive gear, mirrored x -> a - x for the driven gear).
   ToothSpaceSection(const ToothProfile& own, const ToothProfile& other, double centreDistance, double ownBoreRadius,
-                    double otherBoreRadius, double otherPhase, const std::array<Vec2, 4>& dividing,
+                    double otherBoreRadius, double otherPhase, const std::array<Vec2, kDividingPoints>& dividing,
                     const OutlineResolution& resolution = {});
 
   double area(double psi) const;  // m2
@@ -87,11 +88,11 @@ class ToothSpaceSection {
   double centreDistance_, ownBore_;
   double ratio_;  // z_own / z_other
   double otherPhase_;
-  std::array<std::vector<HalfPlane>, 5> bands_;  // own side = union of these convex pieces
+  std::array<std::vector<HalfPlane>, kDividingPoints + 1> bands_;  // own side = union of these convex pieces
   struct PolarSegment {
     double from, to, normalAngle, distance;  // r(phi) = distance / cos(phi - normalAngle)
   };
-  std::array<PolarSegment, 3> polar_{};
+  std::array<PolarSegment, kDividingPoints - 1> polar_{};
   double maxDividingX_ = 0, minDividingX_ = 0;
   int fanSpaces_ = 0;  // other-gear spaces either side of the line of centres used (otherGear)
   double dividingLine_, cuspAngle_, meshHalfWidth_, casingArea_;

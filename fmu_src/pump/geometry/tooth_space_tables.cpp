@@ -129,7 +129,14 @@ ToothSpaceTable combineSlices(const SectionTable& s, const SectionExtras& e, con
   using K = PeriodicTable::Kind;
   ToothSpaceTable t;
   t.volume = combine(s.area, K::spline);
-  t.dVolume_dPsi = combine(s.dArea_dPsi, K::spline);
+  if (slices == 1) {
+    t.dVolume_dPsi = combine(s.dArea_dPsi, K::spline);
+  } else {  // derivative of the same slice sum as the volume: integrates to zero exactly
+    const PeriodicTable area(s.area, K::spline);
+    t.dVolume_dPsi.assign(n, 0.0);
+    for (int i = 0; i < n; ++i)
+      for (double d : offset) t.dVolume_dPsi[i] += w * area.derivative(psiOf(i, n) + d);
+  }
   t.outletOpeningArea = combine(s.outletOpening, K::monotone);
   t.inletOpeningArea = combine(s.inletOpening, K::monotone);
   t.outletGrooveArea = combine(e.outletGroove, K::monotone);

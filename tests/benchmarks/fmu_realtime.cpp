@@ -1,0 +1,66 @@
+// Real-time factor of a pump FMU as a system simulator sees it: the zipped FMU loaded by
+// the bundled master's library, fmi2DoStep with a fixed communication step and the
+// outputs read at every point. Prints figures; asserts nothing.
+//   fmu_realtime [FMU] [simulated_seconds=0.3] [speed_rpm=2000] [outlet_bar=101] [step=1e-4]
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "fmu.hpp"
+#include "slave.hpp"
+
+int main(int argc, char** argv) {
+  const std::string path = argc > 1 ? argv[1] : GP_FMU_DIR "/ExternalGearPump.fmu";
+  const double simulated = argc > 2 ? std::atof(argv[2]) : 0.3;
+  const double rpm = argc > 3 ? std::atof(argv[3]) : 2000.0;
+  const double outletBar = argc > 4 ? std::atof(argv[4]) : 101.0;
+  const double step = argc > 5 ? std::atof(argv[5]) : 1e-4;
+  try {
+    const fmumaster::Fmu fmu{path};
+    const auto& md = fmu.description();
+    auto vr = [&](const char* name) {
+      const auto* v = md.findVariable(name);
+      if (!v) throw std::runtime_error(std::string("no variable ") + name);
+      return static_cast<fmi2ValueReference>(v->valueReference);
+    };
+    const auto t0 = std::chrono::steady_clock::now();
+    fmumaster::Slave slave(fmu, fmumaster::SlaveOptions{});
+    slave.setupExperiment(std::nullopt, 0.0, std::nullopt);
+    slave.enterInitializationMode();
+    const std::vector<fmi2ValueReference> inputs{vr("shaft.speed"), vr("outlet.p")};
+    const std::vector<double> values{rpm * std::numbers::pi / 30.0, outletBar * 1e5};
+    slave.setReal(inputs, values);
+    slave.exitInitializationMode();
+    const auto t1 = std::chrono::steady_clock::now();
+    std::vector<fmi2ValueReference> outputs;
+    for (const auto& v : md.modelVariables)
+      if (v.causality == fmumaster::Causality::output && v.type == fmumaster::VariableType::Real)
+        outputs.push_back(v.valueReference);
+    std::vector<double> out(outputs.size());
+    const long steps = std::lround(simulated / step);
+    for (long i = 0; i < steps; ++i) {
+      slave.doStep(static_cast<double>(i) * step, step);
+      slave.getReal(outputs, out);
+    }
+    const auto t2 = std::chrono::steady_clock::now();
+    slave.terminate();
+    const double init = std::chrono::duration<double>(t1 - t0).count();
+    const double wall = std::chrono::duration<double>(t2 - t1).count();
+    const double revolutions = simulated * rpm / 60.0;
+    std::printf("%s through fmumaster_lib: %.0f rpm, 1 -> %.1f bar, communication step %.0e s\n",
+                md.modelName.c_str(), rpm, outletBar, step);
+    std::printf("  instantiate + initialise (geometry tables)  %.3f s\n", init);
+    std::printf("  simulated %.3f s (%.1f revolutions) in %.3f s wall, %zu outputs read per step\n", simulated,
+                revolutions, wall, outputs.size());
+    std::printf("  real-time factor           %.2f (simulated s per wall s)\n", simulated / wall);
+    std::printf("  wall time per revolution   %.2f ms\n", 1e3 * wall / revolutions);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fmu_realtime: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
