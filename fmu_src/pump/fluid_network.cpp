@@ -150,6 +150,14 @@ void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<c
     }
   }
 
+  // Mesh chambers: the two TSVs that share one are joined through the backlash gap at the
+  // coast flanks, which do not seal (single-flank contact).
+  for (int i = 0; i < layout_.teeth1; ++i) {
+    const double area = samples_[static_cast<std::size_t>(L.toothSpace(0, i))].meshPartnerArea;
+    if (area <= 1e-12) continue;
+    connectOrifice(L.toothSpace(0, i), L.toothSpace(1, kinematics_.meshPartner(i, shaftAngle)), area);
+  }
+
   // Port connections to the lines.
   const FluidState lineIn = fluid_.at(in.inletPressure, temperature);
   const FluidState lineOut = fluid_.at(in.outletPressure, temperature);

@@ -20,6 +20,7 @@ ToothSpaceKinematics::ToothSpaceKinematics(const PumpGeometry& geometry) {
   teeth_ = {geometry.parameters.teeth1, geometry.parameters.teeth2};
   ratio_ = static_cast<double>(teeth_[0]) / static_cast<double>(teeth_[1]);
   phase_ = geometry.phaseAtZeroShaftAngle;
+  meshPartnerOffset_ = geometry.meshPartnerOffset;
   for (const ToothSpaceTable& t : geometry.toothSpace) {
     // Areas are interpolated monotonically (never below zero); loads and the volume with a
     // smooth periodic spline, whose derivative integrates to zero over a revolution, so a
@@ -30,6 +31,7 @@ ToothSpaceKinematics::ToothSpaceKinematics(const PumpGeometry& geometry) {
         PeriodicTable(sum(t.inletOpeningArea, t.inletGrooveArea), K::monotone),
         PeriodicTable(sum(t.outletOpeningArea, t.outletGrooveArea), K::monotone),
         PeriodicTable(t.leadingTipSealFraction, K::monotone),
+        PeriodicTable(t.meshPartnerArea, K::monotone),
         PeriodicTable(t.momentOnOwnGear, K::spline),
         PeriodicTable(t.momentOnOtherGear, K::spline)};
     GearTables g{{}, PeriodicTable(t.forceOnOwnGearX), PeriodicTable(t.forceOnOwnGearY),
@@ -75,9 +77,27 @@ ToothSpaceSample ToothSpaceKinematics::sample(int gear, double psi) const {
   s.inletArea = std::max(0.0, value(cInletArea));
   s.outletArea = std::max(0.0, value(cOutletArea));
   s.leadingTipSealFraction = std::clamp(value(cTipSeal), 0.0, 1.0);
+  s.meshPartnerArea = std::max(0.0, value(cPartnerArea));
   s.momentOnOwnGear = value(cMomentOwn);
   s.momentOnOtherGear = value(cMomentOther);
   return s;
+}
+
+int ToothSpaceKinematics::meshPartner(int driveToothSpace, double shaftAngle) const {
+  double psi1 = positionAngle(0, driveToothSpace, shaftAngle);
+  if (psi1 > std::numbers::pi) psi1 -= kTwoPi;  // (-pi, pi]: the mesh is at psi = 0
+  const double target = wrap(ratio_ * psi1 + meshPartnerOffset_);
+  int best = 0;
+  double bestDistance = kTwoPi;
+  for (int j = 0; j < teeth_[1]; ++j) {
+    const double d = std::abs(positionAngle(1, j, shaftAngle) - target);
+    const double distance = std::min(d, kTwoPi - d);
+    if (distance < bestDistance) {
+      bestDistance = distance;
+      best = j;
+    }
+  }
+  return best;
 }
 
 ToothSpaceForces ToothSpaceKinematics::forces(int gear, double psi) const {

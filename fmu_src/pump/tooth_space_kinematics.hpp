@@ -18,6 +18,7 @@ struct ToothSpaceSample {
   double inletArea = 0;           // direct opening plus inlet groove, m2
   double outletArea = 0;          // direct opening plus outlet groove, m2
   double leadingTipSealFraction = 0;
+  double meshPartnerArea = 0;     // backlash passage to the other gear's TSV in the same chamber, m2
   double momentOnOwnGear = 0;     // N.m/Pa
   double momentOnOtherGear = 0;   // N.m/Pa
 };
@@ -39,11 +40,14 @@ class ToothSpaceKinematics {
   double angleRatio(int gear) const { return gear == 0 ? 1.0 : ratio_; }
   ToothSpaceSample sample(int gear, double psi) const;
   ToothSpaceForces forces(int gear, double psi) const;
+  // The driven-gear TSV that shares a mesh chamber with drive TSV i at this shaft angle
+  // (PumpGeometry::meshPartnerOffset): the one whose psi is nearest the partner's.
+  int meshPartner(int driveToothSpace, double shaftAngle) const;
 
  private:
   // The columns the right-hand side needs, stored node by node (value and node slope of
   // each column's PeriodicTable), so one lookup serves all of them.
-  enum Column { cVolume, cInletArea, cOutletArea, cTipSeal, cMomentOwn, cMomentOther, columnCount };
+  enum Column { cVolume, cInletArea, cOutletArea, cTipSeal, cPartnerArea, cMomentOwn, cMomentOther, columnCount };
   struct Node {
     std::array<double, columnCount> value;
     std::array<double, columnCount> slope;
@@ -55,6 +59,7 @@ class ToothSpaceKinematics {
   std::array<int, 2> teeth_{};
   double ratio_ = 1.0;
   std::array<double, 2> phase_{};
+  double meshPartnerOffset_ = 0;
   std::vector<GearTables> tables_;  // [0] drive, [1] driven
 };
 

@@ -38,8 +38,11 @@ inline double closedFormFlow(const PumpGeometry& g, double s) {
 
 // Delivered flow per unit drive shaft speed (m3/rad) at shaft angle theta:
 // Q / omega = - sum over both gears and all TSVs of (dpsi/dtheta) w_out dV/dpsi, with
-// w_out = A_out / (A_out + A_in) the share of the TSV's connections that go to the outlet
-// (direct and through the groove); TSVs connected to neither do not change volume.
+// w_out = A_out / (A_out + A_in) the share of the connections that go to the outlet
+// (direct and through the groove). The two TSVs of a mesh chamber are joined through the
+// backlash passage (meshPartnerArea), so they form one control volume: both take the
+// chamber's share (A_out1 + A_out2) / (sum of all four areas). TSVs connected to neither
+// do not change volume.
 // idealSwitch: instead of the table connections, a TSV in the mesh zone counts as outlet
 // side exactly while psi < psiOfMinimumVolume (the ideal groove of PHYSICS.md); used for
 // helical gears, whose slices open to both sides at once.
@@ -55,19 +58,46 @@ class KinematicFlow {
       dV_.emplace_back(t.dVolume_dPsi, PeriodicTable::Kind::spline);
       out_.emplace_back(out, PeriodicTable::Kind::monotone);
       in_.emplace_back(in, PeriodicTable::Kind::monotone);
+      partner_.emplace_back(t.meshPartnerArea, PeriodicTable::Kind::monotone);
     }
   }
   double perShaftSpeed(double theta) const {
+    constexpr double kTwoPi = 2.0 * std::numbers::pi;
     const int z[2] = {g_.parameters.teeth1, g_.parameters.teeth2};
     const double ratio[2] = {1.0, static_cast<double>(z[0]) / z[1]};
+    auto psiOf = [&](int gear, int i) {
+      const double psi = g_.phaseAtZeroShaftAngle[gear] + ratio[gear] * theta + kTwoPi * i / z[gear];
+      return psi - kTwoPi * std::floor(psi / kTwoPi);
+    };
+    auto outlet = [&](int gear, double psi) { return std::max(0.0, out_[gear].value(psi)); };
+    auto inlet = [&](int gear, double psi) { return std::max(0.0, in_[gear].value(psi)); };
+    std::vector<bool> paired(static_cast<std::size_t>(z[1]), false);
     double q = 0;
     for (int gear = 0; gear < 2; ++gear)
       for (int i = 0; i < z[gear]; ++i) {
-        const double psi = g_.phaseAtZeroShaftAngle[gear] + ratio[gear] * theta + 2.0 * std::numbers::pi * i / z[gear];
-        const double o = std::max(0.0, out_[gear].value(psi)), n = std::max(0.0, in_[gear].value(psi));
+        if (gear == 1 && paired[static_cast<std::size_t>(i)]) continue;
+        const double psi = psiOf(gear, i);
+        double o = outlet(gear, psi), n = inlet(gear, psi);
+        double rate = ratio[gear] * dV_[gear].value(psi);
+        if (gear == 0 && !ideal_ && partner_[0].value(psi) > 0.0) {
+          // The partner: psi2 = (z1/z2) psi1 + meshPartnerOffset, psi1 in (-pi, pi].
+          const double psi1 = std::remainder(psi, kTwoPi);
+          const double target = ratio[1] * psi1 + g_.meshPartnerOffset;
+          int j = 0;
+          double best = kTwoPi;
+          for (int c = 0; c < z[1]; ++c) {
+            const double d = std::abs(std::remainder(psiOf(1, c) - target, kTwoPi));
+            if (d < best) best = d, j = c;
+          }
+          paired[static_cast<std::size_t>(j)] = true;
+          const double psi2 = psiOf(1, j);
+          o += outlet(1, psi2);
+          n += inlet(1, psi2);
+          rate += ratio[1] * dV_[1].value(psi2);
+        }
         double w = o + n > 0 ? o / (o + n) : 0.0;
-        if (ideal_) w = std::remainder(psi - g_.toothSpace[gear].psiOfMinimumVolume, 2.0 * std::numbers::pi) < 0 ? 1.0 : 0.0;
-        q -= ratio[gear] * w * dV_[gear].value(psi);
+        if (ideal_) w = std::remainder(psi - g_.toothSpace[gear].psiOfMinimumVolume, kTwoPi) < 0 ? 1.0 : 0.0;
+        q -= w * rate;
       }
     return q;
   }
@@ -75,7 +105,7 @@ class KinematicFlow {
  private:
   const PumpGeometry& g_;
   bool ideal_ = false;
-  std::vector<PeriodicTable> dV_, out_, in_;
+  std::vector<PeriodicTable> dV_, out_, in_, partner_;
 };
 
 }  // namespace gp::pump::test

@@ -129,8 +129,9 @@ TEST(FlowRipple, HelicalVolumeRateIntegratesToZero) {
   EXPECT_NEAR(sum / peakRate(gh.toothSpace[0]), 0.0, 1e-6 * gh.toothSpace[0].samples());
 }
 
-// With ideal grooves every TSV is joined to a port side at every angle, and to both only
-// inside the groove switching transition at the chamber minimum (complementary smoothsteps).
+// With ideal grooves every unsealed TSV is joined at every angle to a port side or, in the
+// mesh, to its chamber partner, and never to both port sides at once: the outlet groove has
+// closed before the inlet groove opens, so no trapped volume short-circuits the pump.
 void expectOneSideAlways(const GearPairParameters& p) {
   const PumpGeometry g = computePumpGeometry(p);
   for (int gear = 0; gear < 2; ++gear) {
@@ -147,17 +148,16 @@ void expectOneSideAlways(const GearPairParameters& p) {
       const double half = std::numbers::pi / (gear == 0 ? p.teeth1 : p.teeth2);
       const double wrapped = std::remainder(psi, 2.0 * std::numbers::pi);
       const bool unsealed = wrapped > p.casingSealEnd - 2.0 * std::numbers::pi + half && wrapped < p.casingSealStart - half;
-      if (unsealed && out + in < 1e-3 * p.grooveArea) ++none;
+      if (unsealed && out + in + t.meshPartnerArea[k] < 1e-3 * p.grooveArea) ++none;
       const double fromSwitch = std::abs(std::remainder(psi - t.psiOfMinimumVolume, 2.0 * std::numbers::pi));
-      if (out > 1e-9 * p.grooveArea && in > 1e-9 * p.grooveArea) {
-        ++both;
-        EXPECT_LT(fromSwitch, 0.5 * p.grooveTransition + 1e-9) << "gear " << gear << " psi " << psi;
-        // Across the switch the two groove fractions add up to the whole groove.
-        EXPECT_NEAR((t.outletGrooveArea[k] + t.inletGrooveArea[k]) / p.grooveArea, 1.0, 1e-6);
+      if (out > 1e-9 * p.grooveArea && in > 1e-9 * p.grooveArea) ++both;
+      // Within one transition width of the chamber minimum only the grooves are open.
+      if (fromSwitch < p.grooveTransition) {
+        EXPECT_LE(t.outletGrooveArea[k] + t.inletGrooveArea[k], p.grooveArea * (1 + 1e-9)) << psi;
       }
     }
     EXPECT_EQ(none, 0) << "gear " << gear;
-    EXPECT_GT(both, 0) << "gear " << gear;
+    EXPECT_EQ(both, 0) << "gear " << gear;
   }
 }
 

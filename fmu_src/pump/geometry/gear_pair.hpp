@@ -46,7 +46,10 @@ struct GearPairParameters {
   // minimum volume plus inletGrooveOffset. Offsets 0 = ideal symmetric timing.
   double outletGrooveOffset = 0.0;
   double inletGrooveOffset = 0.0;
-  double grooveArea = 2.0e-6;            // full opening area of a groove (m2)
+  // Full opening area of a groove to a trapped TSV (m2). 10 mm2 keeps the trapped-volume
+  // over-pressure and the cavitation after the minimum small at 2000 rpm (measured: mean
+  // torque and mass balance stop changing above about 8 mm2).
+  double grooveArea = 10.0e-6;
   double grooveTransition = 0.0349;      // angle over which a groove opens/closes (2 deg)
   int axialSlices = 1;                   // helical gears: slices along the face width
   int tableSamples = 3600;               // samples per revolution in the angle tables

@@ -73,8 +73,8 @@ double argMinimum(F&& f, double lo, double hi, int steps) {
 // groove opens where the direct outlet opening (whole face width) falls below the groove
 // area and closes at psiMin + outletGrooveOffset; the inlet groove opens at psiMin +
 // inletGrooveOffset and closes where the direct inlet opening exceeds the groove area.
-// Smoothsteps of width grooveTransition: with ideal timing the outlet and inlet fractions
-// add up to 1 across the switch, the TSV is joined to exactly one side (by weight).
+// Smoothsteps of width grooveTransition; with ideal timing the TSV is joined to the outlet
+// until its chamber minimum and to the inlet after it, never to both.
 void grooveFractions(const SectionTable& s, const GearPairParameters& p, double psiMin, SectionExtras& e) {
   const int n = static_cast<int>(s.area.size());
   const double dpsi = 2.0 * kPi / n;
@@ -92,9 +92,14 @@ void grooveFractions(const SectionTable& s, const GearPairParameters& p, double 
       inletCloses = (kMin + j) * dpsi;
       break;
     }
+  // The outlet groove finishes closing at psiMin + outletGrooveOffset and the inlet groove
+  // starts opening at psiMin + inletGrooveOffset (smoothRise is centred on its edge, hence
+  // the half widths): with ideal timing the two never overlap, so no instant joins the
+  // outlet to the inlet through a trapped volume. Overlapping smoothsteps did, and that
+  // short circuit cost several per cent of volumetric efficiency at 100 bar.
   const double tau = p.grooveTransition;
-  const double outletCloses = psiMin + p.outletGrooveOffset;
-  const double inletOpens = psiMin + p.inletGrooveOffset;
+  const double outletCloses = psiMin + p.outletGrooveOffset - 0.5 * tau;
+  const double inletOpens = psiMin + p.inletGrooveOffset + 0.5 * tau;
   e.outletGroove.assign(n, 0.0);
   e.inletGroove.assign(n, 0.0);
   for (int k = 0; k < n; ++k) {
