@@ -101,14 +101,23 @@ void ExternalGearPump::advance(double tEnd, const PumpInputs& inputs) {
     if (inputsChanged) integrator_->restart(time_, savedState, savedQ);
     tracker_.setDirection(inputs.shaftSpeed);
     // Stop exactly where a revolution completes, so its means are exact.
+    // A boundary within a millionth of the step of either end is taken at that end: a stop
+    // a few ulps before tEnd would make CVODES take a tiny step and rebuild its step size
+    // over thousands of steps (revolutions often end on communication points).
     const double omega = inputs.shaftSpeed;
+    const double snap = 1e-6 * (tEnd - time_);
+    bool completesAtEnd = false;
     while (omega != 0.0) {
       const double tBoundary = stepStartTime_ + (tracker_.nextBoundary() - stepStartAngle_) / omega;
-      if (!(tBoundary < tEnd) || !(tBoundary > time_)) break;
-      integrateTo(tBoundary);
-      tracker_.complete(tBoundary, quadratureValues(), geometry_.derived.displacement);
+      if (tBoundary >= tEnd - snap) {
+        completesAtEnd = tBoundary <= tEnd + snap;
+        break;
+      }
+      if (tBoundary > time_ + snap) integrateTo(tBoundary);
+      tracker_.complete(time_, quadratureValues(), geometry_.derived.displacement);
     }
     integrateTo(tEnd);
+    if (completesAtEnd) tracker_.complete(tEnd, quadratureValues(), geometry_.derived.displacement);
   } catch (...) {
     time_ = savedTime;
     shaftAngle_ = savedAngle;

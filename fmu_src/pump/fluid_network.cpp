@@ -212,7 +212,10 @@ void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<c
   }
 
   // Torque at the drive shaft: the drive gear's own pressure moment plus the driven gear's,
-  // which reaches the drive through the mesh scaled by omega2/omega1 = z1/z2.
+  // which reaches the drive through the mesh scaled by omega2/omega1 = z1/z2. The moments
+  // act on the solid flanks only; the pressure drop along a tooth tip land is carried by the
+  // gap wall shear h dp / (2 L) above. (Without a tip gap the moments equal the virtual-work
+  // torque -sum p dV/dtheta exactly: tests/fluid.)
   out.pressureTorque = -(pressureMoment[0] + kinematics_.angleRatio(1) * pressureMoment[1]);
   out.tipShearTorque = shearTorqueAtDrive[0];
   out.lateralShearTorque = shearTorqueAtDrive[1];

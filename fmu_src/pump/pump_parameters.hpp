@@ -29,15 +29,17 @@ struct OrificeParameters {
 };
 
 struct SolverParameters {
-  double relativeTolerance = 1e-4;
+  // 1e-3: the revolution means (efficiencies, mass balance) agree with 1e-4 to 5e-5
+  // (measured), at two thirds of the steps; pressure ripple is resolved to 0.1 %.
+  double relativeTolerance = 1e-3;
   // Pa. Small, because at low pressure (entrained air, cavitation) the fluid is soft and a
   // pressure error is a large mass error: 1 Pa keeps the mass balance within 0.1 %.
   double absoluteTolerancePressure = 1.0;
   double maximumStep = 0.0;                 // s; 0 = no limit
   // The analytic Jacobian is cheap: refresh it often, since the conductances change by
-  // decades within a few degrees of shaft angle (measured: 5/5 is fastest).
-  long jacobianInterval = 5;                // steps between Jacobian evaluations
-  long setupInterval = 5;                   // steps between linear solver setups
+  // decades within a few degrees of shaft angle (measured: every 2 steps is fastest).
+  long jacobianInterval = 2;                // steps between Jacobian evaluations
+  long setupInterval = 2;                   // steps between linear solver setups
   int maximumOrder = 5;                     // of the BDF formulas
 };
 

@@ -84,6 +84,10 @@ ToothSpaceSample ToothSpaceKinematics::sample(int gear, double psi) const {
 }
 
 int ToothSpaceKinematics::meshPartner(int driveToothSpace, double shaftAngle) const {
+  // Equal gears turn at one speed, so the pairing never changes: with the preprocessor's
+  // phases drive TSV i shares its chamber with driven TSV i (tests/fluid checks this
+  // against the search below).
+  if (teeth_[0] == teeth_[1] && !searchPartners_) return driveToothSpace;
   double psi1 = positionAngle(0, driveToothSpace, shaftAngle);
   if (psi1 > std::numbers::pi) psi1 -= kTwoPi;  // (-pi, pi]: the mesh is at psi = 0
   const double target = wrap(ratio_ * psi1 + meshPartnerOffset_);

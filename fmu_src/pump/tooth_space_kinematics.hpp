@@ -43,6 +43,8 @@ class ToothSpaceKinematics {
   // The driven-gear TSV that shares a mesh chamber with drive TSV i at this shaft angle
   // (PumpGeometry::meshPartnerOffset): the one whose psi is nearest the partner's.
   int meshPartner(int driveToothSpace, double shaftAngle) const;
+  // Always search for the partner, also for equal gears (to test the shortcut).
+  void setSearchPartners(bool search) { searchPartners_ = search; }
 
  private:
   // The columns the right-hand side needs, stored node by node (value and node slope of
@@ -60,6 +62,7 @@ class ToothSpaceKinematics {
   double ratio_ = 1.0;
   std::array<double, 2> phase_{};
   double meshPartnerOffset_ = 0;
+  bool searchPartners_ = false;
   std::vector<GearTables> tables_;  // [0] drive, [1] driven
 };
 

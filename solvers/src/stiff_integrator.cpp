@@ -1,9 +1,10 @@
 #include "solvers/stiff_integrator.hpp"
 
+#include "eigen_dense_linear_solver.hpp"
+
 #include <cvodes/cvodes.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <cmath>
@@ -53,6 +54,7 @@ struct StiffIntegrator::Impl {
   VectorPtr q;
   VectorPtr absTol;
   MatrixPtr jacobian;
+  EigenDenseFactorisation factorisation;  // declared before linearSolver, which refers to it
   LinearSolverPtr linearSolver;
   CvodePtr cvode;
   double t = 0.0;
@@ -136,10 +138,10 @@ StiffIntegrator::StiffIntegrator(std::size_t stateSize, std::size_t quadratureSi
   s.check(CVodeSetUserData(mem, &s), "CVodeSetUserData");
   s.check(CVodeSVtolerances(mem, s.options.relativeTolerance, s.absTol.get()), "CVodeSVtolerances");
   s.jacobian.reset(SUNDenseMatrix(len, len, ctx));
-  s.linearSolver.reset(SUNLinSol_Dense(s.y.get(), s.jacobian.get(), ctx));
+  s.linearSolver.reset(makeEigenDenseLinearSolver(ctx, s.factorisation));
   if (!s.jacobian || !s.linearSolver) throw IntegrationFailure("dense linear solver allocation failed");
-  // Dense direct solver: the systems are small (tens of control volumes). The Jacobian is the
-  // model's own when it provides one, else CVODES' difference quotients (n evaluations).
+  // Dense direct solver (Eigen LU): the systems are small (tens of control volumes). The
+  // Jacobian is the model's own when it provides one, else CVODES' difference quotients.
   s.check(CVodeSetLinearSolver(mem, s.linearSolver.get(), s.jacobian.get()), "CVodeSetLinearSolver");
   if (s.jacobianFunction) s.check(CVodeSetJacFn(mem, &Impl::jacobianCallback), "CVodeSetJacFn");
   s.check(CVodeSetJacEvalFrequency(mem, s.options.jacobianEvaluationInterval), "CVodeSetJacEvalFrequency");

@@ -1,0 +1,6 @@
+# The fluid network stage on the real geometry (no FMI).
+if(TARGET gp_pump)
+  add_executable(fluid_network_tests test_fluid_network.cpp)
+  target_link_libraries(fluid_network_tests PRIVATE gp_pump GTest::gtest_main)
+  gtest_discover_tests(fluid_network_tests)
+endif()
