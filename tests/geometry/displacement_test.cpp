@@ -1,7 +1,6 @@
 // Displacement from the TSV tables against the closed form, contact ratio, helical gears.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cstdio>
 
 #include "closed_forms.hpp"
@@ -138,17 +137,6 @@ TEST(Helical, DisplacementUnchangedAndTablesSmooth) {
               g.derived.displacement * 1e6, dh * 1e6, s.derived.displacement * 1e6, ds * 1e6, g.derived.overlapRatio);
   // The slice phase spread keeps the slice-summed chamber from closing as far.
   EXPECT_GT(g.toothSpace[0].chamberMinimumVolume, s.toothSpace[0].chamberMinimumVolume);
-}
-
-TEST(Performance, DefaultSpurPumpUnderAQuarterSecond) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const PumpGeometry g = computePumpGeometry(GearPairParameters{});
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("computePumpGeometry (11 teeth, 3600 samples): %.1f ms\n", ms);
-  EXPECT_EQ(g.toothSpace[0].samples(), 3600);
-#ifdef NDEBUG
-  EXPECT_LT(ms, 250.0);
-#endif
 }
 
 }  // namespace

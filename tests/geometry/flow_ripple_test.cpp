@@ -163,6 +163,10 @@ void expectOneSideAlways(const GearPairParameters& p) {
 
 TEST(PortConnections, EveryTsvJoinedToExactlyOneSide) {
   expectOneSideAlways(GearPairParameters{});
+  GearPairParameters helical;  // helical TSVs switch as a whole too (tooth_space_tables.cpp)
+  helical.helixAngle = 0.2;
+  helical.axialSlices = 16;
+  expectOneSideAlways(helical);
   GearPairParameters unequal;
   unequal.teeth2 = 14;
   unequal.profileShift2 = 0.2;

@@ -77,7 +77,7 @@ TEST(CsvLine, SplitsQuotedFields) {
 
 ScalarVariable variable(VariableType type) {
   ScalarVariable v;
-  v.name = "x";
+  v.name = std::string(1, 'x');  // not = "x": GCC 12 raises a false -Wrestrict on that
   v.type = type;
   return v;
 }

@@ -268,6 +268,30 @@ PumpGeometry computePumpGeometry(const GearPairParameters& parameters) {
     t.chamberMinimumVolume = chamberVolume(tableMin0);
     t.maximumVolume = *std::max_element(t.volume.begin(), t.volume.end());
   }
+  if (p.helixAngle != 0.0) {
+    // A helical TSV is one control volume, yet its slices reach the outlet and the inlet side
+    // at different angles: summed slice openings would join it to both ports at once and
+    // short-circuit the pump through it (in the real pump the contact line divides the space).
+    // So the whole TSV switches at its chamber minimum, like a spur TSV: outlet connections
+    // only before it, inlet connections only after it, with non-overlapping groove ramps.
+    // Mean flow and torque are kept; the lower kinematic ripple of helical gears is not.
+    const double tau = p.grooveTransition;
+    for (int gear = 0; gear < 2; ++gear) {
+      ToothSpaceTable& t = g.toothSpace[gear];
+      const double spread = p.faceWidth * std::tan(p.helixAngle) / pair.gear[gear].pitchRadius;
+      const double window = s[gear].meshHalfWidth + 0.5 * spread;
+      for (int k = 0; k < n; ++k) {
+        const double rel = std::remainder(psiOf(k, n) - t.psiOfMinimumVolume, 2.0 * kPi);
+        if (std::abs(rel) > window) continue;
+        const double toOutlet = 1.0 - smoothRise(rel, -0.5 * tau, tau);
+        const double toInlet = smoothRise(rel, 0.5 * tau, tau);
+        t.outletOpeningArea[k] *= toOutlet;
+        t.outletGrooveArea[k] *= toOutlet;
+        t.inletOpeningArea[k] *= toInlet;
+        t.inletGrooveArea[k] *= toInlet;
+      }
+    }
+  }
   const double a0max = *std::max_element(s[0].area.begin(), s[0].area.end());
   const double a1max = *std::max_element(s[1].area.begin(), s[1].area.end());
   g.derived.displacement = z1 * p.faceWidth * (a0max + a1max - sectionChamberMin);
