@@ -294,7 +294,16 @@ PumpGeometry computePumpGeometry(const GearPairParameters& parameters) {
   }
   const double a0max = *std::max_element(s[0].area.begin(), s[0].area.end());
   const double a1max = *std::max_element(s[1].area.begin(), s[1].area.end());
-  g.derived.displacement = z1 * p.faceWidth * (a0max + a1max - sectionChamberMin);
+  // Geometric displacement by the usual convention (catalogues, paper 002 Table 1): of the
+  // gears themselves, without the tip clearance. A TSV in the casing reaches the bore at
+  // r_a + c, so its largest section holds the annulus sector (pi / z)((r_a + c)^2 - r_a^2),
+  // which is taken out again; the mesh chamber minimum does not touch the bore.
+  auto annulusSector = [&](int gear, double z) {
+    const double ra = pair.gear[gear].tipRadius, c = p.tipClearance;
+    return kPi / z * ((ra + c) * (ra + c) - ra * ra);
+  };
+  g.derived.displacement = z1 * p.faceWidth *
+                           (a0max - annulusSector(0, z1) + a1max - annulusSector(1, p.teeth2) - sectionChamberMin);
   return g;
 }
 
