@@ -40,8 +40,10 @@ awk -F, -v wall="$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')" -v cs
     printf "  total efficiency            %8.2f %%\n", 100 * last[col["performance.totalEfficiency"]]
     printf "  leakage tip / lateral / drain %6.3f / %.3f / %.3f L/min\n", last[col["losses.meanTipLeakage"]] * 60000,
       last[col["losses.meanLateralLeakage"]] * 60000, last[col["losses.meanDrainLeakage"]] * 60000
-    printf "  mass balance in/out         %8.5f / %.5f kg/s\n", last[col["performance.meanInletMassFlow"]], last[col["performance.meanOutletMassFlow"]]
-    printf "  wall time                   %8.2f s for %.3f s simulated (real-time factor %.2f)\n", wall, t, t / wall
+    min = last[col["performance.meanInletMassFlow"]]; mout = last[col["performance.meanOutletMassFlow"]]
+    printf "  mass balance in / out       %8.5f / %.5f kg/s (%+.1e)\n", min, mout, mout / min - 1
+    printf "  wall time                   %8.2f s for %.3f s simulated, including unpacking the FMU\n", wall, t
+    printf "                              and the geometry preprocessing (build/bin/fmu_realtime measures the stepping alone)\n"
     printf "\nTime series: %s\n", csv
   }' "$csv"
 echo "Variables and parameters: $out/external_gear_pump_info.txt"
