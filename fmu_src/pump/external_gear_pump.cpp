@@ -33,7 +33,7 @@ ExternalGearPump::ExternalGearPump(const ExternalGearPumpParameters& parameters)
       options,
       [this](double t, std::span<const double> y, solvers::JacobianView jacobian) {
         const double theta = stepStartAngle_ + stepInputs_.shaftSpeed * (t - stepStartTime_);
-        network_->evaluate(theta, stepInputs_, y, scratchRates_, scratchFlows_, &jacobian);
+        network_->evaluate(theta, stepInputs_, y, scratchRates_, scratchFlows_, &jacobian, false);
       });
 }
 
@@ -41,7 +41,9 @@ void ExternalGearPump::rightHandSide(double t, std::span<const double> y, std::s
                                      std::span<double> qdot) {
   const double theta = stepStartAngle_ + stepInputs_.shaftSpeed * (t - stepStartTime_);
   NetworkFlows& f = scratchFlows_;
-  network_->evaluate(theta, stepInputs_, y, ydot, f);
+  // CVODES asks for the state rates (Newton iterations) and the quadrature rates (once per
+  // step) separately: compute only the part asked for.
+  network_->evaluate(theta, stepInputs_, y, ydot, f, nullptr, !qdot.empty());
   if (qdot.empty()) return;
   qdot[qInletMass] = f.inletMassFlow;
   qdot[qOutletMass] = f.outletMassFlow;
@@ -132,8 +134,7 @@ void ExternalGearPump::advance(double tEnd, const PumpInputs& inputs) {
 
 NetworkFlows ExternalGearPump::flows(const PumpInputs& inputs) const {
   NetworkFlows f;
-  std::vector<double> rates(static_cast<std::size_t>(network_->layout().size()));
-  network_->evaluate(shaftAngle_, inputs, integrator_->state(), rates, f);
+  network_->evaluate(shaftAngle_, inputs, integrator_->state(), {}, f);  // outputs only
   return f;
 }
 

@@ -45,7 +45,9 @@ double FluidNetwork::transitionPressure(double area, double rhoMean, double nuMe
 }
 
 void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<const double> p,
-                            std::span<double> dpdt, NetworkFlows& out, solvers::JacobianView* jac) const {
+                            std::span<double> dpdt, NetworkFlows& out, solvers::JacobianView* jac,
+                            bool withOutputs) const {
+  const bool rates = !dpdt.empty();
   const NetworkLayout& L = layout_;
   const DerivedGeometry& d = geometry_.derived;
   const double temperature = in.inletTemperature;  // isothermal model: one temperature
@@ -61,11 +63,13 @@ void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<c
 
   // Net mass inflow of each control volume; the volume change term is added below.
   std::fill(dpdt.begin(), dpdt.end(), 0.0);
+  if (!rates) jac = nullptr;
   out = NetworkFlows{};
   const double cd = parameters_.orifice.dischargeCoefficient;
   // A connection carrying m from a to c with conductance G = dm/d(pa - pc): net inflows
   // and, for the Jacobian, d(net inflow)/dp (scaled to d(dp/dt)/dp at the end).
   auto transfer = [&](int a, int c, double m, double conductance) {
+    if (!rates) return;
     dpdt[a] -= m;
     dpdt[c] += m;
     if (jac) {
@@ -76,6 +80,7 @@ void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<c
     }
   };
   auto connectOrifice = [&](int a, int c, double area) {
+    if (!rates) return;  // only the balances need the openings' flows
     // Below a square micrometre an opening carries nothing measurable; skipping it keeps the
     // sealed tooth spaces (areas ~1e-20 from the interpolation) cheap.
     if (area <= 1e-12) return;
@@ -113,9 +118,11 @@ void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<c
       const double mTip = sealWidth <= 0.0 ? 0.0 : couettePoiseuilleMassFlow(rho, mu, sealWidth, hTip, tipLand, p[ahead], p[k], tipSpeed);
       const double gTip = hTip > 0 ? rho * sealWidth * hTip * hTip * hTip / (12.0 * mu * tipLand) : 0.0;
       transfer(ahead, k, mTip, gTip);
-      out.tipLeakage += mTip / rho;
-      const double tauTip = gapWallShearStress(mu, tipSpeed, hTip, p[ahead] - p[k], tipLand);
-      shearTorqueAtDrive[0] += tauTip * sealWidth * tipLand * ra * ratio;
+      if (withOutputs) {
+        out.tipLeakage += mTip / rho;
+        const double tauTip = gapWallShearStress(mu, tipSpeed, hTip, p[ahead] - p[k], tipLand);
+        shearTorqueAtDrive[0] += tauTip * sealWidth * tipLand * ra * ratio;
+      }
 
       // Lateral gaps (two sides) across the same tooth: Poiseuille over the tooth height
       // along the mean tooth thickness, Couette from the face speed omega r integrated
@@ -127,7 +134,7 @@ void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<c
         const double mLat = 2.0 * rho * (poiseuille + couette);
         const double gLat = 2.0 * rho * hLat * hLat * hLat * (ra - rf) / (12.0 * mu * d.meanToothThickness[g]);
         transfer(ahead, k, mLat, gLat);
-        out.lateralLeakage += mLat / rho;
+        if (withOutputs) out.lateralLeakage += mLat / rho;
         // Drain: radial flow through both lateral gaps from the root circle to the shaft,
         // which the internal drain returns to the inlet (paper 002 Fig. 2b).
         const int drain = L.inletChamber();
@@ -137,14 +144,16 @@ void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<c
         const double gDrain = drainFactor_[g] * rhoD / muD;
         transfer(k, drain, gDrain * (p[k] - p[drain]), gDrain);
         const double mDrain = gDrain * (p[k] - p[drain]);
-        out.drainLeakage += mDrain / rhoD;
+        if (withOutputs) out.drainLeakage += mDrain / rhoD;
       }
 
-      pressureMoment[g] += p[k] * s.momentOnOwnGear;
-      pressureMoment[1 - g] += p[k] * s.momentOnOtherGear;
-      virtualWorkTorque -= p[k] * s.dVolume_dPsi * ratio;
+      if (withOutputs) {
+        pressureMoment[g] += p[k] * s.momentOnOwnGear;
+        pressureMoment[1 - g] += p[k] * s.momentOnOtherGear;
+        virtualWorkTorque -= p[k] * s.dVolume_dPsi * ratio;
+      }
     }
-    if (hLat > 0.0) {
+    if (hLat > 0.0 && withOutputs) {
       const double muFace = state_[L.inletChamber()].dynamicViscosity;
       shearTorqueAtDrive[1] += 2.0 * muFace * omega * lateralFaceInertia_[g] / hLat * ratio;
     }
@@ -167,7 +176,7 @@ void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<c
     const double nu = 0.5 * (lineIn.kinematicViscosity + state_[c].kinematicViscosity);
     const double pcr = transitionPressure(inletPortArea_, rho, nu);
     out.inletMassFlow = orificeMassFlow(cd, inletPortArea_, rho, in.inletPressure, p[c], pcr);
-    dpdt[c] += out.inletMassFlow;
+    if (rates) dpdt[c] += out.inletMassFlow;
     if (jac) (*jac)(c, c) -= orificeConductance(cd, inletPortArea_, rho, in.inletPressure, p[c], pcr);
     out.inletVolumeFlow = out.inletMassFlow / lineIn.density;
   }
@@ -177,13 +186,13 @@ void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<c
     const double nu = 0.5 * (lineOut.kinematicViscosity + state_[c].kinematicViscosity);
     const double pcr = transitionPressure(outletPortArea_, rho, nu);
     out.outletMassFlow = orificeMassFlow(cd, outletPortArea_, rho, p[c], in.outletPressure, pcr);
-    dpdt[c] -= out.outletMassFlow;
+    if (rates) dpdt[c] -= out.outletMassFlow;
     if (jac) (*jac)(c, c) -= orificeConductance(cd, outletPortArea_, rho, p[c], in.outletPressure, pcr);
     out.outletVolumeFlow = out.outletMassFlow / state_[c].density;
   }
 
   // Pressure build-up, paper 000 Eq. (3.1): dp/dt = K / (rho V) (sum m_in - rho dV/dt).
-  for (int k = 0; k < L.size(); ++k) {
+  for (int k = 0; rates && k < L.size(); ++k) {
     double volume = 0.0;
     double volumeRate = 0.0;
     if (k == L.inletChamber()) {

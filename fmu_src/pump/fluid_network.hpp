@@ -53,9 +53,12 @@ class FluidNetwork {
   // jacobian, also d(dp/dt)/dp from the conductance of every connection and the pressure
   // dependence of K/rho (column-major n x n, zeroed by the caller). Density and viscosity
   // changes of the flows are left out: Newton needs an approximate Jacobian only.
+  // Either part may be skipped, as the integrator asks for them separately: an empty
+  // pressureRates skips the balances (port flows, torque and leakages are still computed);
+  // withOutputs = false skips the torque and the leakage sums (port flows are computed).
   void evaluate(double shaftAngle, const PumpInputs& inputs, std::span<const double> pressures,
                 std::span<double> pressureRates, NetworkFlows& flows,
-                solvers::JacobianView* jacobian = nullptr) const;
+                solvers::JacobianView* jacobian = nullptr, bool withOutputs = true) const;
   // A plausible start: port chambers at the port pressures, TSVs at the pressure of the
   // side they are open to, ramping linearly across the sealed arc.
   std::vector<double> initialPressures(double shaftAngle, const PumpInputs& inputs) const;

@@ -59,17 +59,14 @@ struct StiffIntegrator::Impl {
   CvodePtr cvode;
   double t = 0.0;
   std::string lastError;
-  std::vector<double> scratchQuadrature;  // quadrature rates from a state-rhs call (discarded)
-  std::vector<double> scratchState;       // state rates from a quadrature-rhs call (discarded)
 
   static int stateRhs(sunrealtype time, N_Vector yv, N_Vector ydot, void* data) {
     auto* self = static_cast<Impl*>(data);
-    return self->evaluate(time, yv, N_VGetArrayPointer(ydot), self->n, self->scratchQuadrature.data(),
-                          self->nq);
+    return self->evaluate(time, yv, N_VGetArrayPointer(ydot), self->n, nullptr, 0);
   }
   static int quadratureRhs(sunrealtype time, N_Vector yv, N_Vector qdot, void* data) {
     auto* self = static_cast<Impl*>(data);
-    return self->evaluate(time, yv, self->scratchState.data(), self->n, N_VGetArrayPointer(qdot), self->nq);
+    return self->evaluate(time, yv, nullptr, 0, N_VGetArrayPointer(qdot), self->nq);
   }
   int evaluate(double time, N_Vector yv, double* ydot, std::size_t ny, double* qdot, std::size_t nqd) {
     try {
@@ -113,8 +110,6 @@ StiffIntegrator::StiffIntegrator(std::size_t stateSize, std::size_t quadratureSi
   s.rhs = std::move(rhs);
   s.options = std::move(options);
   s.jacobianFunction = std::move(jacobian);
-  s.scratchQuadrature.resize(s.nq);
-  s.scratchState.resize(s.n);
   SUNContext ctx = nullptr;
   if (SUNContext_Create(nullptr, &ctx) != 0) throw IntegrationFailure("SUNContext_Create failed");
   s.context.reset(ctx);

@@ -26,8 +26,8 @@ TEST(StiffIntegrator, StiffLinearProblemMatchesClosedForm) {
   o.quadratureRelativeTolerance = 1e-9;
   o.quadratureAbsoluteTolerance = 1e-12;
   StiffIntegrator integrator(1, 1, [](double t, auto y, auto ydot, auto q) {
-    ydot[0] = -kLambda * (y[0] - std::cos(t)) - std::sin(t);
-    if (!q.empty()) q[0] = y[0];
+    if (!ydot.empty()) ydot[0] = -kLambda * (y[0] - std::cos(t)) - std::sin(t);  // state rates asked
+    if (!q.empty()) q[0] = y[0];                                                  // quadrature rates asked
   }, o);
   const double y0 = 3.0;
   const std::vector<double> yInit{y0}, qInit{0.0};

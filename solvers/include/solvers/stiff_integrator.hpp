@@ -27,8 +27,9 @@ struct IntegratorOptions {
   long linearSolverSetupInterval = 20;
 };
 
-// y' = f(t, y) and q' = g(t, y); both evaluated in one call so a model computes its flows
-// once. quadratureDerivative may be empty when there are no quadratures.
+// y' = f(t, y) and q' = g(t, y) through one function: CVODES asks for the state rates
+// (quadratureDerivative empty) inside its Newton iteration and for the quadrature rates
+// (ydot empty) once per step, so a model can skip what is not asked for.
 using RightHandSide = std::function<void(double t, std::span<const double> y, std::span<double> ydot,
                                          std::span<double> quadratureDerivative)>;
 
