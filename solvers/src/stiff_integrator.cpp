@@ -55,6 +55,9 @@ struct StiffIntegrator::Impl {
   VectorPtr absTol;
   MatrixPtr jacobian;
   EigenDenseFactorisation factorisation;  // declared before linearSolver, which refers to it
+  Eigen::MatrixXd savedJacobian;          // the model's last Jacobian, reused while CVODES allows
+  bool haveSavedJacobian = false;
+  long jacobianEvaluations = 0;
   LinearSolverPtr linearSolver;
   CvodePtr cvode;
   double t = 0.0;
@@ -78,13 +81,28 @@ struct StiffIntegrator::Impl {
       return -1;  // unrecoverable: CVODES stops and reports CV_RHSFUNC_FAIL
     }
   }
-  static int jacobianCallback(sunrealtype time, N_Vector yv, N_Vector, SUNMatrix jac, void* data, N_Vector, N_Vector,
-                      N_Vector) {
+  // The Newton matrix M = I - gamma J, formed here rather than by CVODES: its generic path
+  // zeroes, copies and scales the matrix through SUNDIALS' matrix operations, which took
+  // 17 % of the run time for 24 unknowns. J is the model's own, kept and reused while
+  // CVODES says it may (jok).
+  static int linearSystem(sunrealtype time, N_Vector yv, N_Vector, SUNMatrix a, sunbooleantype jok,
+                          sunbooleantype* jcur, sunrealtype gamma, void* data, N_Vector, N_Vector, N_Vector) {
     auto* self = static_cast<Impl*>(data);
     try {
-      SUNMatZero(jac);
-      self->jacobianFunction(time, std::span<const double>(N_VGetArrayPointer(yv), self->n),
-                             JacobianView{SUNDenseMatrix_Data(jac), self->n});
+      const auto n = static_cast<Eigen::Index>(self->n);
+      if (!jok || !self->haveSavedJacobian) {
+        self->savedJacobian.setZero(n, n);
+        self->jacobianFunction(time, std::span<const double>(N_VGetArrayPointer(yv), self->n),
+                               JacobianView{self->savedJacobian.data(), self->n});
+        self->haveSavedJacobian = true;
+        ++self->jacobianEvaluations;
+        *jcur = SUNTRUE;
+      } else {
+        *jcur = SUNFALSE;
+      }
+      Eigen::Map<Eigen::MatrixXd> m(SUNDenseMatrix_Data(a), n, n);
+      m.noalias() = -gamma * self->savedJacobian;
+      m.diagonal().array() += 1.0;
       return 0;
     } catch (const std::exception& e) {
       self->lastError = e.what();
@@ -138,7 +156,7 @@ StiffIntegrator::StiffIntegrator(std::size_t stateSize, std::size_t quadratureSi
   // Dense direct solver (Eigen LU): the systems are small (tens of control volumes). The
   // Jacobian is the model's own when it provides one, else CVODES' difference quotients.
   s.check(CVodeSetLinearSolver(mem, s.linearSolver.get(), s.jacobian.get()), "CVodeSetLinearSolver");
-  if (s.jacobianFunction) s.check(CVodeSetJacFn(mem, &Impl::jacobianCallback), "CVodeSetJacFn");
+  if (s.jacobianFunction) s.check(CVodeSetLinSysFn(mem, &Impl::linearSystem), "CVodeSetLinSysFn");
   s.check(CVodeSetJacEvalFrequency(mem, s.options.jacobianEvaluationInterval), "CVodeSetJacEvalFrequency");
   s.check(CVodeSetLSetupFrequency(mem, s.options.linearSolverSetupInterval), "CVodeSetLSetupFrequency");
   s.check(CVodeSetMaxNumSteps(mem, s.options.maximumStepsPerCall), "CVodeSetMaxNumSteps");
@@ -160,6 +178,7 @@ void StiffIntegrator::restart(double t0, std::span<const double> y0, std::span<c
   if (y0.size() != s.n || q0.size() != s.nq) throw std::invalid_argument("restart: wrong vector sizes");
   std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(s.y.get()));
   s.check(CVodeReInit(s.cvode.get(), t0, s.y.get()), "CVodeReInit");
+  s.haveSavedJacobian = false;  // a restart may follow a discontinuity
   if (s.nq > 0) {
     std::copy(q0.begin(), q0.end(), N_VGetArrayPointer(s.q.get()));
     s.check(CVodeQuadReInit(s.cvode.get(), s.q.get()), "CVodeQuadReInit");
@@ -203,6 +222,7 @@ IntegratorStatistics StiffIntegrator::statistics() const {
   CVodeGetNumSteps(mem, &st.steps);
   CVodeGetNumRhsEvals(mem, &st.rhsEvaluations);
   CVodeGetNumJacEvals(mem, &st.jacobianEvaluations);
+  if (impl_->jacobianFunction) st.jacobianEvaluations = impl_->jacobianEvaluations;
   CVodeGetNumNonlinSolvConvFails(mem, &st.nonlinearConvergenceFailures);
   CVodeGetNumErrTestFails(mem, &st.errorTestFailures);
   return st;
