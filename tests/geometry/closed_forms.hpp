@@ -55,7 +55,8 @@ class KinematicFlow {
         out[k] = t.outletOpeningArea[k] + t.outletGrooveArea[k];
         in[k] = t.inletOpeningArea[k] + t.inletGrooveArea[k];
       }
-      dV_.emplace_back(t.dVolume_dPsi, PeriodicTable::Kind::spline);
+      volume_.push_back(t.volume);
+      slope_.push_back(t.dVolume_dPsi);
       out_.emplace_back(out, PeriodicTable::Kind::monotone);
       in_.emplace_back(in, PeriodicTable::Kind::monotone);
       partner_.emplace_back(t.meshPartnerArea, PeriodicTable::Kind::monotone);
@@ -78,7 +79,7 @@ class KinematicFlow {
         if (gear == 1 && paired[static_cast<std::size_t>(i)]) continue;
         const double psi = psiOf(gear, i);
         double o = outlet(gear, psi), n = inlet(gear, psi);
-        double rate = ratio[gear] * dV_[gear].value(psi);
+        double rate = ratio[gear] * volumeRate(gear, psi);
         if (gear == 0 && !ideal_ && partner_[0].value(psi) > 0.0) {
           // The partner: psi2 = (z1/z2) psi1 + meshPartnerOffset, psi1 in (-pi, pi].
           const double psi1 = std::remainder(psi, kTwoPi);
@@ -93,7 +94,7 @@ class KinematicFlow {
           const double psi2 = psiOf(1, j);
           o += outlet(1, psi2);
           n += inlet(1, psi2);
-          rate += ratio[1] * dV_[1].value(psi2);
+          rate += ratio[1] * volumeRate(1, psi2);
         }
         double w = o + n > 0 ? o / (o + n) : 0.0;
         if (ideal_) w = std::remainder(psi - g_.toothSpace[gear].psiOfMinimumVolume, kTwoPi) < 0 ? 1.0 : 0.0;
@@ -103,9 +104,23 @@ class KinematicFlow {
   }
 
  private:
+  // dV/dpsi of the C1 Hermite interpolant through the tabulated volumes with the tabulated
+  // dV/dpsi as node slopes: the interpolation the pump model uses (tooth_space_kinematics).
+  double volumeRate(int gear, double psi) const {
+    const std::vector<double>& v = volume_[gear];
+    const std::vector<double>& m = slope_[gear];
+    const int n = static_cast<int>(v.size());
+    const double step = 2.0 * std::numbers::pi / n;
+    const double x = (psi - 2.0 * std::numbers::pi * std::floor(psi / (2.0 * std::numbers::pi))) / step;
+    const int i = std::min(static_cast<int>(x), n - 1), j = (i + 1) % n;
+    const double t = x - i, t2 = t * t;
+    return (6 * t2 - 6 * t) * (v[i] - v[j]) / step + (3 * t2 - 4 * t + 1) * m[i] + (3 * t2 - 2 * t) * m[j];
+  }
+
   const PumpGeometry& g_;
   bool ideal_ = false;
-  std::vector<PeriodicTable> dV_, out_, in_, partner_;
+  std::vector<std::vector<double>> volume_, slope_;
+  std::vector<PeriodicTable> out_, in_, partner_;
 };
 
 }  // namespace gp::pump::test
