@@ -1,5 +1,6 @@
 #include "pump/fluid_network.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -36,6 +37,7 @@ FluidNetwork::FluidNetwork(const ExternalGearPumpParameters& parameters, const P
     drainFactor_[g] = 2.0 * radialGapMassFlow(1.0, 1.0, 2.0 * kPi / z, h, rs, rf, 1.0, 0.0);
   }
   state_.resize(static_cast<std::size_t>(layout_.size()));
+  cachedPressures_.resize(static_cast<std::size_t>(layout_.size()));
   samples_.resize(static_cast<std::size_t>(layout_.teeth1 + layout_.teeth2));
 }
 
@@ -55,11 +57,22 @@ void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<c
   const double hTip = parameters_.clearance.tip;
   const double hLat = parameters_.clearance.lateral;
 
-  for (int k = 0; k < L.size(); ++k) state_[k] = fluid_.at(p[k], temperature);
-  std::vector<double>::size_type idx = 0;
-  for (int g = 0; g < 2; ++g)
-    for (int i = 0; i < kinematics_.teeth(g); ++i)
-      samples_[idx++] = kinematics_.sample(g, kinematics_.positionAngle(g, i, shaftAngle));
+  // CVODES evaluates the Jacobian at the very state and time of the preceding right-hand
+  // side: the fluid states and TSV samples of that call are reused then (same inputs, same
+  // numbers, bitwise).
+  const bool sameState = cacheValid_ && shaftAngle == cachedAngle_ && temperature == cachedTemperature_ &&
+                         std::equal(p.begin(), p.end(), cachedPressures_.begin());
+  if (!sameState) {
+    for (int k = 0; k < L.size(); ++k) state_[k] = fluid_.at(p[k], temperature);
+    std::vector<double>::size_type idx = 0;
+    for (int g = 0; g < 2; ++g)
+      for (int i = 0; i < kinematics_.teeth(g); ++i)
+        samples_[idx++] = kinematics_.sample(g, kinematics_.positionAngle(g, i, shaftAngle));
+    std::copy(p.begin(), p.end(), cachedPressures_.begin());
+    cachedAngle_ = shaftAngle;
+    cachedTemperature_ = temperature;
+    cacheValid_ = true;
+  }
 
   // Net mass inflow of each control volume; the volume change term is added below.
   std::fill(dpdt.begin(), dpdt.end(), 0.0);

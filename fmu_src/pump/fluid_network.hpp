@@ -81,6 +81,10 @@ class FluidNetwork {
   // Scratch per evaluation, sized once: no allocation in the right-hand side.
   mutable std::vector<FluidState> state_;
   mutable std::vector<ToothSpaceSample> samples_;
+  mutable std::vector<double> cachedPressures_;  // the state those were computed for
+  mutable double cachedAngle_ = 0;
+  mutable double cachedTemperature_ = 0;
+  mutable bool cacheValid_ = false;
 };
 
 }  // namespace gp::pump
