@@ -58,20 +58,23 @@ void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<c
   const double hLat = parameters_.clearance.lateral;
 
   // CVODES evaluates the Jacobian at the very state and time of the preceding right-hand
-  // side: the fluid states and TSV samples of that call are reused then (same inputs, same
-  // numbers, bitwise).
-  const bool sameState = cacheValid_ && shaftAngle == cachedAngle_ && temperature == cachedTemperature_ &&
-                         std::equal(p.begin(), p.end(), cachedPressures_.begin());
-  if (!sameState) {
-    for (int k = 0; k < L.size(); ++k) state_[k] = fluid_.at(p[k], temperature);
+  // side, and the quadratures at the time of the last Newton iterate: the TSV samples depend
+  // on the angle only and the fluid states on the pressures only, so each is reused when its
+  // own inputs are the same (bitwise the same numbers).
+  if (!(samplesValid_ && shaftAngle == cachedAngle_)) {
     std::vector<double>::size_type idx = 0;
     for (int g = 0; g < 2; ++g)
       for (int i = 0; i < kinematics_.teeth(g); ++i)
         samples_[idx++] = kinematics_.sample(g, kinematics_.positionAngle(g, i, shaftAngle));
-    std::copy(p.begin(), p.end(), cachedPressures_.begin());
     cachedAngle_ = shaftAngle;
+    samplesValid_ = true;
+  }
+  if (!(statesValid_ && temperature == cachedTemperature_ &&
+        std::equal(p.begin(), p.end(), cachedPressures_.begin()))) {
+    for (int k = 0; k < L.size(); ++k) state_[k] = fluid_.at(p[k], temperature);
+    std::copy(p.begin(), p.end(), cachedPressures_.begin());
     cachedTemperature_ = temperature;
-    cacheValid_ = true;
+    statesValid_ = true;
   }
 
   // Net mass inflow of each control volume; the volume change term is added below.

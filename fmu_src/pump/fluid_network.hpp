@@ -81,10 +81,11 @@ class FluidNetwork {
   // Scratch per evaluation, sized once: no allocation in the right-hand side.
   mutable std::vector<FluidState> state_;
   mutable std::vector<ToothSpaceSample> samples_;
-  mutable std::vector<double> cachedPressures_;  // the state those were computed for
-  mutable double cachedAngle_ = 0;
+  mutable std::vector<double> cachedPressures_;  // the pressures state_ was computed for
+  mutable double cachedAngle_ = 0;               // the shaft angle samples_ was computed for
   mutable double cachedTemperature_ = 0;
-  mutable bool cacheValid_ = false;
+  mutable bool samplesValid_ = false;
+  mutable bool statesValid_ = false;
 };
 
 }  // namespace gp::pump
