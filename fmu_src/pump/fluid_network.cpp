@@ -184,8 +184,16 @@ void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<c
   }
 
   // Port connections to the lines.
-  const FluidState lineIn = fluid_.at(in.inletPressure, temperature);
-  const FluidState lineOut = fluid_.at(in.outletPressure, temperature);
+  // The line states depend on the inputs only, constant over a communication step.
+  if (!(linesValid_ && in.inletPressure == cachedLinePressures_[0] && in.outletPressure == cachedLinePressures_[1] &&
+        temperature == cachedLineTemperature_)) {
+    lineStates_ = {fluid_.at(in.inletPressure, temperature), fluid_.at(in.outletPressure, temperature)};
+    cachedLinePressures_ = {in.inletPressure, in.outletPressure};
+    cachedLineTemperature_ = temperature;
+    linesValid_ = true;
+  }
+  const FluidState& lineIn = lineStates_[0];
+  const FluidState& lineOut = lineStates_[1];
   {
     const int c = L.inletChamber();
     const double rho = 0.5 * (lineIn.density + state_[c].density);

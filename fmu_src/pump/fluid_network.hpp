@@ -86,6 +86,10 @@ class FluidNetwork {
   mutable double cachedTemperature_ = 0;
   mutable bool samplesValid_ = false;
   mutable bool statesValid_ = false;
+  mutable std::array<FluidState, 2> lineStates_{};  // inlet and outlet line
+  mutable std::array<double, 2> cachedLinePressures_{};
+  mutable double cachedLineTemperature_ = 0;
+  mutable bool linesValid_ = false;
 };
 
 }  // namespace gp::pump
