@@ -38,6 +38,7 @@ FluidNetwork::FluidNetwork(const ExternalGearPumpParameters& parameters, const P
   }
   state_.resize(static_cast<std::size_t>(layout_.size()));
   cachedPressures_.resize(static_cast<std::size_t>(layout_.size()));
+  outputStates_.resize(static_cast<std::size_t>(layout_.size()));
   samples_.resize(static_cast<std::size_t>(layout_.teeth1 + layout_.teeth2));
 }
 
@@ -69,13 +70,24 @@ void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<c
     cachedAngle_ = shaftAngle;
     samplesValid_ = true;
   }
-  if (!(statesValid_ && temperature == cachedTemperature_ &&
-        std::equal(p.begin(), p.end(), cachedPressures_.begin()))) {
+  const bool cachedStates = statesValid_ && temperature == cachedTemperature_ &&
+                            std::equal(p.begin(), p.end(), cachedPressures_.begin());
+  if (rates && !cachedStates) {
     for (int k = 0; k < L.size(); ++k) state_[k] = fluid_.at(p[k], temperature);
     std::copy(p.begin(), p.end(), cachedPressures_.begin());
     cachedTemperature_ = temperature;
     statesValid_ = true;
   }
+  // Without the balances, the TSVs' densities are not needed: every leakage output is a mass
+  // flow divided by the same density it was computed with, and the shear needs only the
+  // viscosity. Those states carry the viscosity and a placeholder density; the port
+  // chambers are evaluated in full.
+  if (!rates && !cachedStates) {
+    for (int k = 0; k < L.teeth1 + L.teeth2; ++k)
+      outputStates_[k] = FluidState{1.0, 1.0, fluid_.viscosity(p[k], temperature), 1.0};
+    for (int k : {L.inletChamber(), L.outletChamber()}) outputStates_[k] = fluid_.at(p[k], temperature);
+  }
+  const std::vector<FluidState>& state = (rates || cachedStates) ? state_ : outputStates_;
 
   // Net mass inflow of each control volume; the volume change term is added below.
   std::fill(dpdt.begin(), dpdt.end(), 0.0);
@@ -100,8 +112,8 @@ void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<c
     // Below a square micrometre an opening carries nothing measurable; skipping it keeps the
     // sealed tooth spaces (areas ~1e-20 from the interpolation) cheap.
     if (area <= 1e-12) return;
-    const double rho = 0.5 * (state_[a].density + state_[c].density);
-    const double nu = 0.5 * (state_[a].kinematicViscosity + state_[c].kinematicViscosity);
+    const double rho = 0.5 * (state[a].density + state[c].density);
+    const double nu = 0.5 * (state[a].kinematicViscosity + state[c].kinematicViscosity);
     const double pcr = transitionPressure(area, rho, nu);
     transfer(a, c, orificeMassFlow(cd, area, rho, p[a], p[c], pcr),
              jac ? orificeConductance(cd, area, rho, p[a], p[c], pcr) : 0.0);
@@ -124,8 +136,8 @@ void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<c
       connectOrifice(k, L.inletChamber(), s.inletArea);
       connectOrifice(k, L.outletChamber(), s.outletArea);
 
-      const double rho = 0.5 * (state_[k].density + state_[ahead].density);
-      const double mu = 0.5 * (state_[k].dynamicViscosity + state_[ahead].dynamicViscosity);
+      const double rho = 0.5 * (state[k].density + state[ahead].density);
+      const double mu = 0.5 * (state[k].dynamicViscosity + state[ahead].dynamicViscosity);
       // Tooth tip leading this TSV, paper 002 Eq. (5): relative to the tooth the casing
       // moves backwards, so Couette and Poiseuille terms both carry fluid from the TSV ahead.
       const double sealWidth = b * s.leadingTipSealFraction;
@@ -154,8 +166,8 @@ void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<c
         // Drain: radial flow through both lateral gaps from the root circle to the shaft,
         // which the internal drain returns to the inlet (paper 002 Fig. 2b).
         const int drain = L.inletChamber();
-        const double rhoD = 0.5 * (state_[k].density + state_[drain].density);
-        const double muD = 0.5 * (state_[k].dynamicViscosity + state_[drain].dynamicViscosity);
+        const double rhoD = 0.5 * (state[k].density + state[drain].density);
+        const double muD = 0.5 * (state[k].dynamicViscosity + state[drain].dynamicViscosity);
         // radialGapMassFlow through both gaps, its geometry precomputed in drainFactor_.
         const double gDrain = drainFactor_[g] * rhoD / muD;
         transfer(k, drain, gDrain * (p[k] - p[drain]), gDrain);
@@ -170,7 +182,7 @@ void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<c
       }
     }
     if (hLat > 0.0 && withOutputs) {
-      const double muFace = state_[L.inletChamber()].dynamicViscosity;
+      const double muFace = state[L.inletChamber()].dynamicViscosity;
       shearTorqueAtDrive[1] += 2.0 * muFace * omega * lateralFaceInertia_[g] / hLat * ratio;
     }
   }
@@ -196,8 +208,8 @@ void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<c
   const FluidState& lineOut = lineStates_[1];
   {
     const int c = L.inletChamber();
-    const double rho = 0.5 * (lineIn.density + state_[c].density);
-    const double nu = 0.5 * (lineIn.kinematicViscosity + state_[c].kinematicViscosity);
+    const double rho = 0.5 * (lineIn.density + state[c].density);
+    const double nu = 0.5 * (lineIn.kinematicViscosity + state[c].kinematicViscosity);
     const double pcr = transitionPressure(inletPortArea_, rho, nu);
     out.inletMassFlow = orificeMassFlow(cd, inletPortArea_, rho, in.inletPressure, p[c], pcr);
     if (rates) dpdt[c] += out.inletMassFlow;
@@ -206,13 +218,13 @@ void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<c
   }
   {
     const int c = L.outletChamber();
-    const double rho = 0.5 * (lineOut.density + state_[c].density);
-    const double nu = 0.5 * (lineOut.kinematicViscosity + state_[c].kinematicViscosity);
+    const double rho = 0.5 * (lineOut.density + state[c].density);
+    const double nu = 0.5 * (lineOut.kinematicViscosity + state[c].kinematicViscosity);
     const double pcr = transitionPressure(outletPortArea_, rho, nu);
     out.outletMassFlow = orificeMassFlow(cd, outletPortArea_, rho, p[c], in.outletPressure, pcr);
     if (rates) dpdt[c] -= out.outletMassFlow;
     if (jac) (*jac)(c, c) -= orificeConductance(cd, outletPortArea_, rho, p[c], in.outletPressure, pcr);
-    out.outletVolumeFlow = out.outletMassFlow / state_[c].density;
+    out.outletVolumeFlow = out.outletMassFlow / state[c].density;
   }
 
   // Pressure build-up, paper 000 Eq. (3.1): dp/dt = K / (rho V) (sum m_in - rho dV/dt).

@@ -80,6 +80,7 @@ class FluidNetwork {
   std::array<double, 2> drainFactor_{};
   // Scratch per evaluation, sized once: no allocation in the right-hand side.
   mutable std::vector<FluidState> state_;
+  mutable std::vector<FluidState> outputStates_;  // for outputs without balances, see evaluate
   mutable std::vector<ToothSpaceSample> samples_;
   mutable std::vector<double> cachedPressures_;  // the pressures state_ was computed for
   mutable double cachedAngle_ = 0;               // the shaft angle samples_ was computed for

@@ -32,20 +32,30 @@ const FluidModel::AtTemperature& FluidModel::atTemperature(double temperature) c
   return cache_;
 }
 
-FluidState FluidModel::at(double pressure, double temperature) const {
-  const FluidParameters& f = parameters_;
+double FluidModel::mappedPressure(double pressure, double& slope) const {
   // Below the floor the state pressure is mapped onto (0, floor) by p_s = floor exp((p - floor)
   // / floor): continuously differentiable, strictly increasing, never zero. The density is
   // rho(p_s) and the modulus is K(p_s) / (dp_s/dp), so K = rho / (d rho/dp) holds for the
   // state pressure itself and a cavitating volume still conserves its mass exactly.
-  const double floor = f.minimumPressure;
-  double p = pressure;
+  const double floor = parameters_.minimumPressure;
+  slope = 1.0;
+  if (pressure >= floor) return pressure;
+  // Bounded below so that absurd Newton iterates (p << 0) still give finite numbers.
+  slope = std::max(std::exp((pressure - floor) / floor), 1e-12);
+  return floor * slope;
+}
+
+double FluidModel::viscosity(double pressure, double temperature) const {
+  double slope = 1.0;
+  const double p = mappedPressure(pressure, slope);
+  return atTemperature(temperature).viscosity0 *
+         std::exp(parameters_.viscosityPressureCoefficient * (p - parameters_.referencePressure));
+}
+
+FluidState FluidModel::at(double pressure, double temperature) const {
+  const FluidParameters& f = parameters_;
   double slope = 1.0;  // dp_s/dp
-  if (pressure < floor) {
-    // Bounded below so that absurd Newton iterates (p << 0) still give finite numbers.
-    slope = std::max(std::exp((pressure - floor) / floor), 1e-12);
-    p = floor * slope;
-  }
+  const double p = mappedPressure(pressure, slope);
   const double dpRef = p - f.referencePressure;
 
   // Liquid (Murnaghan): K_l = K0 + K' dp, rho_l = rho0 (K_l/K0)^(1/K').

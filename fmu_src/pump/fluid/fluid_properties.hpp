@@ -42,6 +42,8 @@ class FluidModel {
  public:
   explicit FluidModel(const FluidParameters& parameters);
   FluidState at(double pressure, double temperature) const;
+  // The dynamic viscosity alone (equal to at().dynamicViscosity, at a fraction of the cost).
+  double viscosity(double pressure, double temperature) const;
   const FluidParameters& parameters() const { return parameters_; }
   // Walther coefficients (log10 log10 (nu_cSt + 0.7) = A - B log10 T), from the two points.
   double waltherA() const { return waltherA_; }
@@ -57,6 +59,8 @@ class FluidModel {
     double viscosity0 = 0;      // mu_0(T) at p_ref, Pa s
   };
   const AtTemperature& atTemperature(double temperature) const;
+  // The state pressure mapped onto (0, floor) below the cavitation floor, and dp_s/dp.
+  double mappedPressure(double pressure, double& slope) const;
 
   FluidParameters parameters_;
   double waltherA_;
