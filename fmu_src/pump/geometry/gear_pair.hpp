@@ -46,9 +46,10 @@ struct GearPairParameters {
   // minimum volume plus inletGrooveOffset. Offsets 0 = ideal symmetric timing.
   double outletGrooveOffset = 0.0;
   double inletGrooveOffset = 0.0;
-  // Full opening area of a groove to a trapped TSV (m2). 10 mm2 keeps the trapped-volume
-  // over-pressure and the cavitation after the minimum small at 2000 rpm (measured: mean
-  // torque and mass balance stop changing above about 8 mm2).
+  // Full opening area of a groove to a trapped TSV (m2). Paper 002 gives no groove geometry:
+  // 10 mm2 is an assumption, large enough that the trapped chamber neither over-pressures nor
+  // cavitates much at 2000 rpm. Measured at 2000 rpm, 100 bar: eta_hm 0.965 / 0.970 / 0.972 /
+  // 0.974 at 5 / 10 / 15 / 25 mm2, eta_v within 0.1 %.
   double grooveArea = 10.0e-6;
   double grooveTransition = 0.0349;      // angle over which a groove opens/closes (2 deg)
   int axialSlices = 1;                   // helical gears: slices along the face width
