@@ -29,8 +29,8 @@ struct OrificeParameters {
 };
 
 struct SolverParameters {
-  // 1e-3: the revolution means (efficiencies, mass balance) agree with 1e-4 to 5e-5
-  // (measured), at two thirds of the steps; pressure ripple is resolved to 0.1 %.
+  // 1e-3: the revolution means (efficiencies) agree with 1e-4 to 3e-4 and the mass balance
+  // within 1.2e-3 (measured, 1000-3000 rpm, 21-201 bar), at 60 % of the steps.
   double relativeTolerance = 1e-3;
   // Pa. Small, because at low pressure (entrained air, cavitation) the fluid is soft and a
   // pressure error is a large mass error: 1 Pa keeps the mass balance within 0.1 %.
