@@ -80,9 +80,8 @@ class ExternalGearPumpModel final : public fmi2::Model {
     const pump::NetworkLayout& L = pump_->layout();
     const auto p = pump_->pressures();
     setReal(values, "toothSpace.p", p[static_cast<std::size_t>(L.toothSpace(0, 0))]);
-    const double psi = kinematicsPsi();
-    setReal(values, "toothSpace.psi", psi);
-    setReal(values, "toothSpace.V", trackedVolume(psi));
+    setReal(values, "toothSpace.psi", pump_->trackedToothSpaceAngle());
+    setReal(values, "toothSpace.V", pump_->trackedToothSpaceVolume());
     setReal(values, "inletChamber.p", p[static_cast<std::size_t>(L.inletChamber())]);
     setReal(values, "outletChamber.p", p[static_cast<std::size_t>(L.outletChamber())]);
   }
@@ -160,18 +159,6 @@ class ExternalGearPumpModel final : public fmi2::Model {
     setReal(values, "geometry.contactRatio", d.contactRatio);
     setReal(values, "geometry.overlapRatio", d.overlapRatio);
     setReal(values, "geometry.tipLandThickness", d.tipLandThickness[0]);
-  }
-
-  double kinematicsPsi() const {
-    const double twoPi = 2.0 * 3.14159265358979323846;
-    double psi = std::fmod(pump_->geometry().phaseAtZeroShaftAngle[0] + pump_->shaftAngle(), twoPi);
-    return psi < 0 ? psi + twoPi : psi;
-  }
-  double trackedVolume(double psi) const {
-    const auto& v = pump_->geometry().toothSpace[0].volume;
-    const double twoPi = 2.0 * 3.14159265358979323846;
-    const auto k = static_cast<std::size_t>(psi / twoPi * static_cast<double>(v.size())) % v.size();
-    return v[k];
   }
 
   fmi2::ModelContext context_;

@@ -35,6 +35,9 @@ class ExternalGearPump {
   const NetworkLayout& layout() const { return network_->layout(); }
   double time() const { return time_; }
   double shaftAngle() const { return shaftAngle_; }
+  // Position angle and volume of TSV 0 of the drive gear (the tracked tooth space).
+  double trackedToothSpaceAngle() const { return kinematics_.positionAngle(0, 0, shaftAngle_); }
+  double trackedToothSpaceVolume() const { return kinematics_.sample(0, trackedToothSpaceAngle()).volume; }
   std::span<const double> pressures() const { return integrator_->state(); }
   solvers::IntegratorStatistics statistics() const { return integrator_->statistics(); }
   const solvers::StiffIntegrator& integrator() const { return *integrator_; }
