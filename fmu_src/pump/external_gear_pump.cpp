@@ -18,6 +18,19 @@ ExternalGearPump::ExternalGearPump(const ExternalGearPumpParameters& parameters)
   options.relativeTolerance = parameters_.solver.relativeTolerance;
   options.absoluteTolerances.assign(static_cast<std::size_t>(n), parameters_.solver.absoluteTolerancePressure);
   options.maximumStep = parameters_.solver.maximumStep;
+  // The port chambers matter through the small pressure drop across the port connection
+  // (a few kPa): judged relative to their own 100 bar, their error would swamp the port
+  // flows and the revolution mass balance (measured: 0.5 % outliers at rtol 1e-3). So their
+  // relative tolerance applies to the drop to the line.
+  options.errorWeights = [this](std::span<const double> y, std::span<double> w) {
+    const double rtol = parameters_.solver.relativeTolerance;
+    const double atol = parameters_.solver.absoluteTolerancePressure;
+    const NetworkLayout& L = network_->layout();
+    for (std::size_t k = 0; k < y.size(); ++k) w[k] = 1.0 / (rtol * std::abs(y[k]) + atol);
+    const auto in = static_cast<std::size_t>(L.inletChamber()), out = static_cast<std::size_t>(L.outletChamber());
+    w[in] = 1.0 / (rtol * std::abs(y[in] - stepInputs_.inletPressure) + atol);
+    w[out] = 1.0 / (rtol * std::abs(y[out] - stepInputs_.outletPressure) + atol);
+  };
   options.jacobianEvaluationInterval = parameters_.solver.jacobianInterval;
   options.linearSolverSetupInterval = parameters_.solver.setupInterval;
   options.maximumOrder = parameters_.solver.maximumOrder;

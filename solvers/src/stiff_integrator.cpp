@@ -109,6 +109,17 @@ struct StiffIntegrator::Impl {
       return -1;
     }
   }
+  static int errorWeightCallback(N_Vector yv, N_Vector ewt, void* data) {
+    auto* self = static_cast<Impl*>(data);
+    try {
+      self->options.errorWeights(std::span<const double>(N_VGetArrayPointer(yv), self->n),
+                                 std::span<double>(N_VGetArrayPointer(ewt), self->n));
+      return 0;
+    } catch (const std::exception& e) {
+      self->lastError = e.what();
+      return -1;
+    }
+  }
   static void errorHandler(int, const char* module, const char* function, char* msg, void* data) {
     // CVODES would print to stderr; an FMU must not, so keep the text for the exception.
     auto* self = static_cast<Impl*>(data);
@@ -149,7 +160,10 @@ StiffIntegrator::StiffIntegrator(std::size_t stateSize, std::size_t quadratureSi
   s.check(CVodeSetErrHandlerFn(mem, &Impl::errorHandler, &s), "CVodeSetErrHandlerFn");
   s.check(CVodeInit(mem, &Impl::stateRhs, 0.0, s.y.get()), "CVodeInit");
   s.check(CVodeSetUserData(mem, &s), "CVodeSetUserData");
-  s.check(CVodeSVtolerances(mem, s.options.relativeTolerance, s.absTol.get()), "CVodeSVtolerances");
+  if (s.options.errorWeights)
+    s.check(CVodeWFtolerances(mem, &Impl::errorWeightCallback), "CVodeWFtolerances");
+  else
+    s.check(CVodeSVtolerances(mem, s.options.relativeTolerance, s.absTol.get()), "CVodeSVtolerances");
   s.jacobian.reset(SUNDenseMatrix(len, len, ctx));
   s.linearSolver.reset(makeEigenDenseLinearSolver(ctx, s.factorisation));
   if (!s.jacobian || !s.linearSolver) throw IntegrationFailure("dense linear solver allocation failed");

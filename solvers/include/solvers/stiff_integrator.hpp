@@ -12,6 +12,11 @@
 
 namespace gp::solvers {
 
+// Error weights w_i of CVODES' weighted RMS norm (a step is accepted when the norm of
+// w_i * local error_i is below 1). Default: 1 / (rtol |y_i| + atol_i). A model gives its own
+// when a state matters relative to something else than its own size.
+using ErrorWeightFunction = std::function<void(std::span<const double> y, std::span<double> weights)>;
+
 struct IntegratorOptions {
   double relativeTolerance = 1e-6;
   std::vector<double> absoluteTolerances;  // one per state; empty = 1e-8 for all
@@ -23,6 +28,7 @@ struct IntegratorOptions {
   // Steps between Jacobian evaluations / linear solver setups (CVODES defaults 51 / 20).
   // With an analytic Jacobian, refreshing often is cheap and avoids Newton failures when
   // conductances change by decades within a few degrees of shaft angle.
+  ErrorWeightFunction errorWeights;  // empty: relativeTolerance and absoluteTolerances
   long jacobianEvaluationInterval = 51;
   long linearSolverSetupInterval = 20;
 };
