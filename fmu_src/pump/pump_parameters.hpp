@@ -29,8 +29,11 @@ struct OrificeParameters {
 };
 
 struct SolverParameters {
-  // 1e-3: the revolution means (efficiencies) agree with 1e-4 to 3e-4 and the mass balance
-  // within 1.2e-3 (measured, 1000-3000 rpm, 21-201 bar), at 60 % of the steps.
+  // 1e-3: the revolution means (efficiencies) agree with 1e-4 to 6e-5 and the mass balance
+  // of every revolution is within 8e-5 (measured, 1000-3000 rpm, 21-201 bar, 10 and 100
+  // revolutions); the port chambers are judged against their drop to the line (see
+  // ExternalGearPump). 3e-3 is 20 % faster with means within 2e-4, but the instantaneous
+  // torque ripple then deviates by up to a quarter of its amplitude.
   double relativeTolerance = 1e-3;
   // Pa. Small, because at low pressure (entrained air, cavitation) the fluid is soft and a
   // pressure error is a large mass error: 1 Pa keeps the mass balance within 0.1 %.
