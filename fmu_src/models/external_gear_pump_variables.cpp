@@ -150,7 +150,7 @@ md::ModelInfo describe() {
   info.description =
       "Involute external gear pump (spur or helical), lumped-parameter model of every tooth-space volume "
       "(paper 002 / HYGESim): ports, relief grooves, tip, lateral and drain leakage, shaft torque.";
-  info.defaultExperiment = {0.0, 0.1, 1e-3, 1e-4};
+  info.defaultExperiment = {0.0, 0.1, 2e-3, 1e-4};
   info.canHandleVariableCommunicationStepSize = true;
   const pump::PumpInputs u{};
   using V = std::vector<std::string>;

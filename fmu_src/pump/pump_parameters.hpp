@@ -29,12 +29,13 @@ struct OrificeParameters {
 };
 
 struct SolverParameters {
-  // 1e-3: the revolution means (efficiencies) agree with 1e-4 to 6e-5 and the mass balance
-  // of every revolution is within 8e-5 (measured, 1000-3000 rpm, 21-201 bar, 10 and 100
-  // revolutions); the port chambers are judged against their drop to the line (see
-  // ExternalGearPump). 3e-3 is 20 % faster with means within 2e-4, but the instantaneous
-  // torque ripple then deviates by up to a quarter of its amplitude.
-  double relativeTolerance = 1e-3;
+  // 2e-3, measured against 1e-4 over 1000-3000 rpm and 21-201 bar: revolution means within
+  // 3e-4, the mass balance of every revolution within 2e-4, the instantaneous torque within
+  // 0.5 % and the outlet flow within 0.5 % (rms) of their ripple amplitudes (against 1e-5),
+  // with the port chambers judged against their drop to the line (see ExternalGearPump).
+  // 1e-3 halves these deviations for 20-40 % more time; 3e-3 lets the instantaneous torque
+  // deviate by up to a quarter of its ripple.
+  double relativeTolerance = 2e-3;
   // Pa. Small, because at low pressure (entrained air, cavitation) the fluid is soft and a
   // pressure error is a large mass error: 1 Pa keeps the mass balance within 0.1 %.
   double absoluteTolerancePressure = 1.0;
