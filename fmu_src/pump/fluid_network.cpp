@@ -80,7 +80,7 @@ void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<c
   }
   // Without the balances, the TSVs' densities are not needed: every leakage output is a mass
   // flow divided by the same density it was computed with, and the shear needs only the
-  // viscosity. Those states carry the viscosity and a placeholder density; the port
+  // viscosity. Those states carry the viscosity and a unit density that cancels; the port
   // chambers are evaluated in full.
   if (!rates && !cachedStates) {
     for (int k = 0; k < L.teeth1 + L.teeth2; ++k)
