@@ -16,6 +16,18 @@
 # property GP_FMU_IDENTIFIERS (every id added so far, in order).
 
 set(GP_FMI2_SOURCE_DIR ${CMAKE_CURRENT_LIST_DIR}/fmi2)
+set(GP_GLIBC_COMPAT_SOURCE ${CMAKE_CURRENT_LIST_DIR}/runtime/glibc_compat.c)
+
+# Symbols newer than glibc 2.28 that the FMU's objects and its static libstdc++/libgcc
+# reference; runtime/glibc_compat.c defines __wrap_<name> for each, bound to the old
+# version (see there). tests/check/test_project_fmus.cpp audits the result.
+set(GP_GLIBC_COMPAT_WRAPPED
+  exp log pow hypot
+  stat lstat fstat fstat64
+  pthread_once pthread_key_create __pthread_key_create pthread_key_delete
+  pthread_getspecific pthread_setspecific
+  pthread_rwlock_rdlock pthread_rwlock_wrlock pthread_rwlock_unlock
+  arc4random _dl_find_object)
 
 function(gp_add_fmu)
   cmake_parse_arguments(PARSE_ARGV 0 ARG "" "MODEL_IDENTIFIER" "SOURCES;LINK;RESOURCES;DOCUMENTATION")
@@ -38,7 +50,11 @@ function(gp_add_fmu)
     POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
   # release_runtime_memory.cpp: frees the static libstdc++'s exception pool at unload.
-  add_library(${id} SHARED ${CMAKE_SOURCE_DIR}/fmu_src/runtime/release_runtime_memory.cpp)
+  # glibc_compat.c: lets the binary load on glibc 2.28; no LTO, its .symver must stay put.
+  add_library(${id} SHARED ${CMAKE_SOURCE_DIR}/fmu_src/runtime/release_runtime_memory.cpp
+                           ${GP_GLIBC_COMPAT_SOURCE})
+  set_source_files_properties(${GP_GLIBC_COMPAT_SOURCE} PROPERTIES COMPILE_OPTIONS -fno-lto)
+  list(TRANSFORM GP_GLIBC_COMPAT_WRAPPED PREPEND "-Wl,--wrap=" OUTPUT_VARIABLE wrap_options)
   # Linking object libraries directly puts their objects into the .so: the fmi2 entry
   # points are referenced by nobody inside, so a static library would drop them.
   target_link_libraries(${id} PRIVATE ${id}_model gp_fmi2_layer)
@@ -50,7 +66,11 @@ function(gp_add_fmu)
   target_link_options(${id} PRIVATE
     -static-libstdc++ -static-libgcc
     -Wl,--no-undefined -Wl,-z,defs
-    -Wl,--version-script=${GP_FMI2_SOURCE_DIR}/exports.map)
+    -Wl,--version-script=${GP_FMI2_SOURCE_DIR}/exports.map
+    ${wrap_options}
+    # libpthread.so.0 is glibc's own: before 2.34 it holds the pthread functions bound
+    # above; from 2.34 it is an empty stub. Kept even though no symbol binds to it here.
+    -Wl,--push-state,--no-as-needed -l:libpthread.so.0 -Wl,--pop-state)
 
   add_executable(${id}_describe)
   target_link_libraries(${id}_describe PRIVATE ${id}_model gp_fmi2_describe_main)

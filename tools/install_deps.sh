@@ -13,6 +13,7 @@ packages=(
   libbenchmark-dev     # benchmarks
   binutils             # readelf / nm for the binary audit tests
   valgrind             # memcheck of the FMU lifecycle in CI (tools/memcheck.sh)
+  debootstrap          # a Debian 11 root to load the FMUs under glibc 2.31 (tools/old_glibc.sh)
 )
 
 missing=()

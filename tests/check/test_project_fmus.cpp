@@ -1,19 +1,12 @@
-// Every FMU the build produces passes `fmumaster check` (schema included): no error, and no
-// warning beyond the known ones listed here.
+// Every FMU the build produces passes `fmumaster check` (schema included) with no error and
+// no warning. That includes BIN-GLIBC-VERSION at the default --max-glibc 2.28, which holds
+// only because fmu_src/runtime/glibc_compat.c binds the old symbol versions: a new call
+// into a newer glibc symbol fails here (tools/old_glibc.sh then loads the binaries under
+// an older glibc for real).
 #include "check_test_support.hpp"
 
 namespace fmumaster::check::test {
 namespace {
-
-// Known violations of the project's FMUs, reported to the lead; they are not accepted, only
-// recorded, so the test still catches every other one. Delete an entry to see it fail.
-//
-// BIN-GLIBC-VERSION: built on Debian 12, the binaries need glibc 2.36 (arc4random from the
-// static libstdc++'s random_device, _dl_find_object from the static libgcc unwinder,
-// exp/log/pow@GLIBC_2.29, stat@GLIBC_2.33, pthread_*@GLIBC_2.34, ...), so they do not load
-// on RHEL 8/9, Debian 11 or Ubuntu 22.04. Fix: build the release FMUs on an older glibc
-// (e.g. a manylinux_2_28 image), or raise --max-glibc deliberately.
-const Rules kKnownWarnings = {"BIN-GLIBC-VERSION"};
 
 std::vector<std::string> projectFmus() {
   std::vector<std::string> files;
@@ -40,10 +33,8 @@ TEST_P(ProjectFmus, PassEveryRule) {
   const std::string summary = text(report);
   std::cout << summary;
   EXPECT_EQ(report.count(Severity::error), 0) << summary;
-  for (const std::string& rule : flagged(report)) {
-    EXPECT_TRUE(kKnownWarnings.contains(rule) && report.outcome(rule) == RuleOutcome::warned)
-        << rule << " is violated:\n" << summary;
-  }
+  EXPECT_EQ(report.count(Severity::warning), 0) << summary;
+  EXPECT_TRUE(flagged(report).empty()) << summary;
 }
 
 INSTANTIATE_TEST_SUITE_P(Built, ProjectFmus, ::testing::ValuesIn(projectFmus()),

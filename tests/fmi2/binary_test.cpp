@@ -74,7 +74,9 @@ TEST(FmuBinary, ExportsExactlyTheFmi2Functions) {
 
 TEST(FmuBinary, NeedsOnlyTheCLibrary) {
   if (!haveTool("readelf")) GTEST_SKIP() << "readelf not installed";
-  const std::set<std::string> allowed = {"libc.so.6", "libm.so.6", "ld-linux-x86-64.so.2"};
+  // All parts of glibc. libpthread.so.0 is named on purpose: it holds the pthread functions
+  // before glibc 2.34 (fmu_src/runtime/glibc_compat.c); later it is an empty stub.
+  const std::set<std::string> allowed = {"libc.so.6", "libm.so.6", "libpthread.so.0", "ld-linux-x86-64.so.2"};
   const auto binaries = stagedBinaries();
   ASSERT_FALSE(binaries.empty());
   for (const std::string& so : binaries) {

@@ -1,0 +1,92 @@
+#!/usr/bin/env bash
+# Loads and runs every FMU of the build under an older glibc than the one it was built
+# with: a minimal Debian 11 root (glibc 2.31, made once with debootstrap and kept in
+# build/old-glibc/) where tests/portability/fmu_smoke.c is compiled with that system's
+# own gcc and run on each unzipped FMU: wrong GUID refused, steps, serialize/restore,
+# two threads, a refused NaN. The same driver runs on the build machine, and the Real
+# outputs of both must agree. Debian 11 is the oldest release the project's package
+# mirror still serves; the 2.28 floor itself is audited statically by `fmumaster check`.
+# Needs root (chroot) and the network (debootstrap). Called by .ci/run after tools/test.sh.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+"$root/tools/install_deps.sh"
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+system="$root/build/old-glibc/bullseye"
+if [ ! -x "$system/usr/bin/gcc" ]; then
+  echo "old_glibc: creating a Debian 11 root in $system (about 430 MB, 1-2 minutes)"
+  "${sudo_cmd[@]}" rm -rf "$system"
+  mkdir -p "$(dirname "$system")"
+  "${sudo_cmd[@]}" debootstrap --variant=minbase --include=gcc,libc6-dev bullseye "$system" \
+    http://deb.debian.org/debian >"$root/build/old-glibc/debootstrap.log" 2>&1 ||
+    { tail -20 "$root/build/old-glibc/debootstrap.log" >&2; exit 2; }
+fi
+old_glibc="$("${sudo_cmd[@]}" chroot "$system" ldd --version | head -1 | awk '{print $NF}')"
+
+work="$system/fmu-smoke"
+"${sudo_cmd[@]}" rm -rf "$work"
+"${sudo_cmd[@]}" mkdir -p "$work/fmus"
+"${sudo_cmd[@]}" cp "$root/tests/portability/fmu_smoke.c" "$root"/fmu_src/fmi2/include/*.h "$work/"
+cflags=(-std=c11 -O2 -Wall -Wextra -Werror)
+"${sudo_cmd[@]}" chroot "$system" gcc "${cflags[@]}" -I/fmu-smoke /fmu-smoke/fmu_smoke.c \
+  -o /fmu-smoke/fmu_smoke -ldl -lpthread -lm
+host_driver="$root/build/bin/fmu_smoke_host"
+gcc "${cflags[@]}" -I"$root/fmu_src/fmi2/include" "$root/tests/portability/fmu_smoke.c" \
+  -o "$host_driver" -ldl -lpthread -lm
+
+# Largest relative difference between the Real outputs of two runs (name of the worst).
+max_difference() {
+  paste -d' ' <(grep '^output ' "$1" | sed 's/^output //; s/=/ /') <(grep '^output ' "$2" | sed 's/^output //; s/=/ /') |
+    awk '$1 != $3 { print "names differ:", $1, $3; exit 1 }
+         { d = $2 - $4; if (d < 0) d = -d; m = ($2 < 0 ? -$2 : $2); n = ($4 < 0 ? -$4 : $4); if (n > m) m = n;
+           r = (m > 0 ? d / m : 0); if (r >= worst) { worst = r; name = $1 } ; count++ }
+         END { printf "%.3e %s %d\n", worst + 0, name, count }'
+}
+
+failed=0
+for fmu in "$root"/build/fmus/*.fmu; do
+  id="$(basename "$fmu" .fmu)"
+  description="$root/build/fmus/$id/modelDescription.xml"
+  args=(--stop 0.02 --step 0.001)
+  # A String parameter that reads a file: file I/O and the table path on the old system.
+  if grep -q 'name="fluid.propertyTable"' "$description"; then
+    args+=(--string fluid.propertyTable=iso_vg46.csv)
+  fi
+  # The two glibcs round a few libm results differently in the last bit (hypot was
+  # rewritten in 2.35), and an adaptive integrator turns that into differences of the
+  # order of its tolerance. So the pump runs at two tight tolerances, and the outputs must
+  # agree within 10 x the relative tolerance at each: a mis-bound function would differ
+  # by orders of magnitude more, and would not converge.
+  tolerances=(none)
+  if grep -q 'name="solver.relativeTolerance"' "$description"; then
+    tolerances=(1e-7 1e-9)
+  fi
+  "${sudo_cmd[@]}" cp -r "$root/build/fmus/$id" "$work/fmus/"
+  echo "== $id under glibc $old_glibc"
+  for tolerance in "${tolerances[@]}"; do
+    run_args=("${args[@]}")
+    bound=1e-13
+    if [ "$tolerance" != none ]; then
+      run_args+=(--real "solver.relativeTolerance=$tolerance" --real solver.absoluteTolerancePressure=1e-3)
+      grep -q 'name="solver.absoluteToleranceTemperature"' "$description" &&
+        run_args+=(--real solver.absoluteToleranceTemperature=1e-8)
+      bound="$(awk -v t="$tolerance" 'BEGIN { printf "%g", 10 * t }')"
+    fi
+    old="$root/build/old-glibc/$id.$tolerance.old.txt"
+    host="$root/build/old-glibc/$id.$tolerance.host.txt"
+    if ! "${sudo_cmd[@]}" chroot "$system" /fmu-smoke/fmu_smoke "/fmu-smoke/fmus/$id" "${run_args[@]}" \
+        >"$old" 2>"$old.log"; then
+      cat "$old" "$old.log" >&2
+      failed=1
+      continue
+    fi
+    [ "$tolerance" = "${tolerances[0]}" ] && grep '^ok:' "$old"
+    "$host_driver" "$root/build/fmus/$id" "${run_args[@]}" >"$host" 2>/dev/null
+    read -r worst name count < <(max_difference "$old" "$host")
+    verdict="$(awk -v w="$worst" -v b="$bound" 'BEGIN { print (w <= b ? "ok" : "FAILED") }')"
+    echo "$verdict: relative tolerance $tolerance: $count outputs within $worst of the run under the build" \
+         "machine's glibc $(ldd --version | head -1 | awk '{print $NF}') (largest: $name; bound $bound)"
+    [ "$verdict" = ok ] || failed=1
+  done
+done
+exit "$failed"
