@@ -1,6 +1,7 @@
 # The pump model: fluid properties and flow laws, geometry preprocessor, fluid network,
 # the model class. No FMI headers here.
-add_library(gp_pump_fluid STATIC fluid/fluid_properties.cpp fluid/liquid_property_table.cpp)
+add_library(gp_pump_fluid STATIC fluid/fluid_properties.cpp fluid/liquid_property_table.cpp
+            fluid/liquid_correlation.cpp fluid/liquid_property_csv.cpp)
 target_include_directories(gp_pump_fluid PUBLIC ${CMAKE_SOURCE_DIR}/fmu_src)
 target_link_libraries(gp_pump_fluid PUBLIC gp_solvers)
 

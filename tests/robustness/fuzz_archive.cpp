@@ -35,20 +35,9 @@ std::string readFile(const fs::path& p) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const fuzz::Options options = fuzz::parseOptions(argc, argv);
+  const fuzz::Options options = fuzz::parseOptions(argc, argv, "fuzz_archive [--seed N] [--executions N] FMU...");
   std::vector<std::string> corpus;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg.rfind("--", 0) == 0) {
-      ++i;
-      continue;
-    }
-    corpus.push_back(readFile(arg));
-  }
-  if (corpus.empty()) {
-    std::fprintf(stderr, "fuzz_archive: give at least one FMU for the corpus\n");
-    return 2;
-  }
+  for (const std::string& fmu : options.inputs) corpus.push_back(readFile(fmu));
   // The sandbox: a fresh folder inside a fresh parent, so both can be watched.
   const fmumaster::TempDir parent("fuzz-archive-");
   const fs::path sandbox = parent.path() / "tmp";

@@ -16,23 +16,15 @@
 #include <sstream>
 
 int main(int argc, char** argv) {
-  const fuzz::Options options = fuzz::parseOptions(argc, argv);
+  const fuzz::Options options =
+      fuzz::parseOptions(argc, argv, "fuzz_description [--seed N] [--executions N] FMU...");
   std::vector<std::string> corpus;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg.rfind("--", 0) == 0) {
-      ++i;
-      continue;
-    }
-    const fmumaster::TempDir dir = fmumaster::extractToTempDir(arg);
+  for (const std::string& fmu : options.inputs) {
+    const fmumaster::TempDir dir = fmumaster::extractToTempDir(fmu);
     std::ifstream in(dir.path() / "modelDescription.xml", std::ios::binary);
     std::ostringstream text;
     text << in.rdbuf();
     corpus.push_back(text.str());
-  }
-  if (corpus.empty()) {
-    std::fprintf(stderr, "fuzz_description: give at least one FMU for the corpus\n");
-    return 2;
   }
   fuzz::Mutator mutator(options.seed);
   long parsed = 0, refused = 0;

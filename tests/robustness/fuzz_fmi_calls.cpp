@@ -33,17 +33,12 @@ double interestingReal(fuzz::Mutator& m) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const fuzz::Options options = fuzz::parseOptions(argc, argv);
-  std::string path;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg.rfind("--", 0) == 0) ++i;
-    else path = arg;
-  }
-  if (path.empty()) {
-    std::fprintf(stderr, "fuzz_fmi_calls: give the FMU\n");
+  const fuzz::Options options = fuzz::parseOptions(argc, argv, "fuzz_fmi_calls [--seed N] [--executions N] FMU");
+  if (options.inputs.size() != 1) {
+    std::fprintf(stderr, "fuzz_fmi_calls: give exactly one FMU\n");
     return 2;
   }
+  const std::string& path = options.inputs.front();
   const fmumaster::Fmu fmu{path};
   const auto& md = fmu.description();
   const fmumaster::Fmi2Library library(fmu.binary(), md.coSimulation);

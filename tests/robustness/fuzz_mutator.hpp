@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <random>
 #include <string>
@@ -15,16 +16,32 @@ namespace fuzz {
 struct Options {
   std::uint64_t seed = 1;
   long executions = 1000;
+  std::vector<std::string> inputs;  // the positional arguments: the FMUs of the corpus
 };
 
-// --seed N --executions N
-inline Options parseOptions(int argc, char** argv) {
+// [--seed N] [--executions N] INPUT...  in any order; anything else ends the program with
+// the usage line (status 2), so a mistyped option never runs a different campaign.
+inline Options parseOptions(int argc, char** argv, const char* usage) {
+  const auto refuse = [&](const std::string& why) {
+    std::fprintf(stderr, "%s: %s\nusage: %s\n", argv[0], why.c_str(), usage);
+    std::exit(2);
+  };
+  const auto number = [&](int i) {
+    if (i + 1 >= argc) refuse(std::string(argv[i]) + " needs a value");
+    char* end = nullptr;
+    const long long value = std::strtoll(argv[i + 1], &end, 10);
+    if (end == argv[i + 1] || *end != '\0' || value < 0) refuse(std::string(argv[i]) + ": not a count: " + argv[i + 1]);
+    return value;
+  };
   Options o;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string key = argv[i];
-    if (key == "--seed") o.seed = std::strtoull(argv[i + 1], nullptr, 10);
-    if (key == "--executions") o.executions = std::strtol(argv[i + 1], nullptr, 10);
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--seed") o.seed = static_cast<std::uint64_t>(number(i++));
+    else if (arg == "--executions") o.executions = static_cast<long>(number(i++));
+    else if (arg.rfind("--", 0) == 0) refuse("unknown option " + arg);
+    else o.inputs.push_back(arg);
   }
+  if (o.inputs.empty()) refuse("no input given");
   return o;
 }
 
