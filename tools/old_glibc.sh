@@ -6,7 +6,8 @@
 # two threads, a refused NaN. The same driver runs on the build machine, and the Real
 # outputs of both must agree. Debian 11 is the oldest release the project's package
 # mirror still serves; the 2.28 floor itself is audited statically by `fmumaster check`.
-# Needs root (chroot) and the network (debootstrap). Called by .ci/run after tools/test.sh.
+# Needs root (chroot), the network (debootstrap) and the build of tools/test.sh. Called by
+# .ci/run after tools/test.sh.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/tools/install_deps.sh"
@@ -21,7 +22,9 @@ if [ ! -x "$system/usr/bin/gcc" ]; then
     http://deb.debian.org/debian >"$root/build/old-glibc/debootstrap.log" 2>&1 ||
     { tail -20 "$root/build/old-glibc/debootstrap.log" >&2; exit 2; }
 fi
-old_glibc="$("${sudo_cmd[@]}" chroot "$system" ldd --version | head -1 | awk '{print $NF}')"
+# getconf, not `ldd --version | head`: head closing the pipe early kills ldd (pipefail).
+old_glibc="$("${sudo_cmd[@]}" chroot "$system" getconf GNU_LIBC_VERSION | awk '{print $2}')"
+host_glibc="$(getconf GNU_LIBC_VERSION | awk '{print $2}')"
 
 work="$system/fmu-smoke"
 "${sudo_cmd[@]}" rm -rf "$work"
@@ -30,9 +33,8 @@ work="$system/fmu-smoke"
 cflags=(-std=c11 -O2 -Wall -Wextra -Werror)
 "${sudo_cmd[@]}" chroot "$system" gcc "${cflags[@]}" -I/fmu-smoke /fmu-smoke/fmu_smoke.c \
   -o /fmu-smoke/fmu_smoke -ldl -lpthread -lm
-host_driver="$root/build/bin/fmu_smoke_host"
-gcc "${cflags[@]}" -I"$root/fmu_src/fmi2/include" "$root/tests/portability/fmu_smoke.c" \
-  -o "$host_driver" -ldl -lpthread -lm
+host_driver="$root/build/bin/fmu_smoke"  # the same source, built by tools/test.sh
+[ -x "$host_driver" ] || { echo "old_glibc: $host_driver missing: run tools/test.sh first" >&2; exit 2; }
 
 # Largest relative difference between the Real outputs of two runs (name of the worst).
 max_difference() {
@@ -85,7 +87,7 @@ for fmu in "$root"/build/fmus/*.fmu; do
     read -r worst name count < <(max_difference "$old" "$host")
     verdict="$(awk -v w="$worst" -v b="$bound" 'BEGIN { print (w <= b ? "ok" : "FAILED") }')"
     echo "$verdict: relative tolerance $tolerance: $count outputs within $worst of the run under the build" \
-         "machine's glibc $(ldd --version | head -1 | awk '{print $NF}') (largest: $name; bound $bound)"
+         "machine's glibc $host_glibc (largest: $name; bound $bound)"
     [ "$verdict" = ok ] || failed=1
   done
 done

@@ -142,10 +142,15 @@ static void readDescription(Fmu* fmu, const char* relativeDirectory) {
   snprintf(fmu->resources, sizeof fmu->resources, "file://%s/resources", directory);
 }
 
-static void* symbol(const Fmu* fmu, const char* name) {
+/* dlsym gives an object pointer; ISO C converts it to a function pointer only bytewise
+ * (POSIX guarantees the representations agree), then between function pointer types. */
+typedef void (*AnyFunction)(void);
+static AnyFunction symbol(const Fmu* fmu, const char* name) {
   void* address = dlsym(fmu->library, name);
   if (!address) fail("%s: missing %s", fmu->binary, name);
-  return address;
+  AnyFunction function;
+  memcpy(&function, &address, sizeof function);
+  return function;
 }
 #define FMI(fmu, name) ((name##TYPE*)symbol((fmu), #name))
 
