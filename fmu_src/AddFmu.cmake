@@ -51,10 +51,18 @@ function(gp_add_fmu)
 
   # release_runtime_memory.cpp: frees the static libstdc++'s exception pool at unload.
   # glibc_compat.c: lets the binary load on glibc 2.28; no LTO, its .symver must stay put.
-  add_library(${id} SHARED ${CMAKE_SOURCE_DIR}/fmu_src/runtime/release_runtime_memory.cpp
-                           ${GP_GLIBC_COMPAT_SOURCE})
-  set_source_files_properties(${GP_GLIBC_COMPAT_SOURCE} PROPERTIES COMPILE_OPTIONS -fno-lto)
-  list(TRANSFORM GP_GLIBC_COMPAT_WRAPPED PREPEND "-Wl,--wrap=" OUTPUT_VARIABLE wrap_options)
+  # Not in sanitizer builds: those binaries need libasan, so they are never portable, and
+  # ASan's interceptors look the wrapped functions up by their default versions only.
+  add_library(${id} SHARED ${CMAKE_SOURCE_DIR}/fmu_src/runtime/release_runtime_memory.cpp)
+  set(compat_options "")
+  if(NOT GP_SANITIZE)
+    target_sources(${id} PRIVATE ${GP_GLIBC_COMPAT_SOURCE})
+    set_source_files_properties(${GP_GLIBC_COMPAT_SOURCE} PROPERTIES COMPILE_OPTIONS -fno-lto)
+    list(TRANSFORM GP_GLIBC_COMPAT_WRAPPED PREPEND "-Wl,--wrap=" OUTPUT_VARIABLE compat_options)
+    # libpthread.so.0 is glibc's own: before 2.34 it holds the pthread functions bound in
+    # glibc_compat.c; from 2.34 it is an empty stub. Kept although no symbol binds to it here.
+    list(APPEND compat_options -Wl,--push-state,--no-as-needed -l:libpthread.so.0 -Wl,--pop-state)
+  endif()
   # Linking object libraries directly puts their objects into the .so: the fmi2 entry
   # points are referenced by nobody inside, so a static library would drop them.
   target_link_libraries(${id} PRIVATE ${id}_model gp_fmi2_layer)
@@ -67,10 +75,7 @@ function(gp_add_fmu)
     -static-libstdc++ -static-libgcc
     -Wl,--no-undefined -Wl,-z,defs
     -Wl,--version-script=${GP_FMI2_SOURCE_DIR}/exports.map
-    ${wrap_options}
-    # libpthread.so.0 is glibc's own: before 2.34 it holds the pthread functions bound
-    # above; from 2.34 it is an empty stub. Kept even though no symbol binds to it here.
-    -Wl,--push-state,--no-as-needed -l:libpthread.so.0 -Wl,--pop-state)
+    ${compat_options})
 
   add_executable(${id}_describe)
   target_link_libraries(${id}_describe PRIVATE ${id}_model gp_fmi2_describe_main)
