@@ -11,7 +11,9 @@
  *
  * How: AddFmu.cmake links every FMU with -Wl,--wrap=NAME for each NAME below (the list
  * GP_GLIBC_COMPAT_WRAPPED there must match the __wrap_ functions here), which sends every
- * reference to NAME in every object and archive of the link to __wrap_NAME. Each wrapper
+ * reference to NAME in every object and archive of the link to __wrap_NAME. Sanitizer
+ * builds go without: they need libasan anyway, whose interceptors expect the default
+ * symbol versions. Each wrapper
  * calls an implementation that glibc 2.28 already exported, bound to that old symbol
  * version with .symver. All of these old versions are still exported by new glibcs as
  * compatibility symbols, so the same binary runs on old and new systems alike.
