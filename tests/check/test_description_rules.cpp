@@ -191,6 +191,22 @@ TEST_F(DescriptionRules, Dependencies) {
             Rules{"MD-DEPENDENCIES"}) << last_;  // a Boolean unknown has no linear factors
 }
 
+// Only knowns may be dependencies: at communication points inputs, continuous states and the
+// independent variable, never a parameter (index 1, k) or another unknown (index 4, der(y));
+// in initialization also the variables with initial exact (k), but not der(y).
+TEST_F(DescriptionRules, DependenciesAreKnowns) {
+  EXPECT_EQ(flaggedAfter(R"(dependencies="3" dependenciesKind="dependent")", R"(dependencies="1" dependenciesKind="dependent")"),
+            Rules{"MD-DEPENDENCIES"}) << last_;
+  EXPECT_EQ(flaggedAfter(R"(dependencies="2" dependenciesKind="fixed")", R"(dependencies="2 4" dependenciesKind="fixed fixed")"),
+            Rules{"MD-DEPENDENCIES"}) << last_;
+  EXPECT_EQ(flaggedAfter(R"(<Unknown index="4" dependencies="1 2"/>)", R"(<Unknown index="4" dependencies="1 2 4"/>)"),
+            Rules{"MD-DEPENDENCIES"}) << last_;
+  // The good description already depends on a state (3, y) in Outputs and on k in
+  // InitialUnknowns; an input (2, u) in Outputs is legal too.
+  EXPECT_EQ(flaggedAfter(R"(dependencies="3" dependenciesKind="dependent")", R"(dependencies="2 3" dependenciesKind="dependent dependent")"),
+            Rules{}) << last_;
+}
+
 TEST_F(DescriptionRules, Naming) {
   EXPECT_EQ(flaggedAfter(R"(name="high")", R"(name="2high")"), Rules{"MD-NAMING"}) << last_;
   // The same name is fine under the flat convention.

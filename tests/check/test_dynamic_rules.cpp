@@ -46,7 +46,11 @@ TEST_F(DynamicRules, Run) {
   EXPECT_EQ(report.skipReason("DYN-FMU-STATE"), "DYN-RUN failed");
 }
 
-TEST_F(DynamicRules, OutputsFinite) { EXPECT_EQ(flaggedFor("nan_output"), Rules{"DYN-OUTPUTS-FINITE"}) << last_; }
+TEST_F(DynamicRules, OutputsFinite) { EXPECT_EQ(flaggedFor("nan_output"), Rules{"DYN-OUTPUTS-VALID"}) << last_; }
+TEST_F(DynamicRules, BooleansAreZeroOrOne) {
+  EXPECT_EQ(flaggedFor("boolean_one_byte"), Rules{"DYN-OUTPUTS-VALID"}) << last_;
+  EXPECT_NE(last_.find("neither fmi2True (1) nor fmi2False (0)"), std::string::npos) << last_;
+}
 TEST_F(DynamicRules, Reset) { EXPECT_EQ(flaggedFor("reset_keeps_state"), Rules{"DYN-RESET"}) << last_; }
 TEST_F(DynamicRules, TwoInstances) { EXPECT_EQ(flaggedFor("global_state"), Rules{"DYN-TWO-INSTANCES"}) << last_; }
 TEST_F(DynamicRules, FmuState) { EXPECT_EQ(flaggedFor("state_not_copied"), Rules{"DYN-FMU-STATE"}) << last_; }
@@ -59,6 +63,17 @@ TEST_F(DynamicRules, ResourceUri) {
   const CheckReport slash = check(binary("uri_refuses_trailing_slash"));
   EXPECT_EQ(flagged(slash), Rules{"DYN-RESOURCE-URI"}) << text(slash);
   EXPECT_EQ(slash.outcome("DYN-RESOURCE-URI"), RuleOutcome::warned);
+  // Accepted but mangled: initialization succeeds without the resources, the outputs differ.
+  const CheckReport lost = check(binary("uri_form_loses_resource"));
+  EXPECT_EQ(flagged(lost), Rules{"DYN-RESOURCE-URI"}) << text(lost);
+  EXPECT_EQ(lost.outcome("DYN-RESOURCE-URI"), RuleOutcome::failed);
+  EXPECT_NE(text(lost).find("file:/path"), std::string::npos) << text(lost);
+  EXPECT_NE(text(lost).find("is accepted but gives other outputs"), std::string::npos) << text(lost);
+  // %20 left encoded: every encoded form misses the resources, the plain path finds them.
+  const CheckReport encoded = check(binary("uri_not_percent_decoded"));
+  EXPECT_EQ(flagged(encoded), Rules{"DYN-RESOURCE-URI"}) << text(encoded);
+  EXPECT_EQ(encoded.outcome("DYN-RESOURCE-URI"), RuleOutcome::failed);
+  EXPECT_NE(text(encoded).find("file:///path, percent-encoded"), std::string::npos) << text(encoded);
 }
 TEST_F(DynamicRules, IllegalCall) { EXPECT_EQ(flaggedFor("no_state_check"), Rules{"DYN-ILLEGAL-CALL"}) << last_; }
 TEST_F(DynamicRules, ErrorLogged) { EXPECT_EQ(flaggedFor("silent_errors"), Rules{"DYN-ERROR-LOGGED"}) << last_; }

@@ -37,7 +37,7 @@ void checkDynamic(const Fmu& fmu, const double timeoutSeconds, CheckReport& repo
                                                 "DYN-INSTANTIATE", "DYN-WRONG-GUID",     "DYN-ILLEGAL-CALL",
                                                 "DYN-ERROR-LOGGED"};
   runIsolated(basics, timeoutSeconds, report, [&](FindingSink& sink) { checkBasics(context, sink); });
-  const std::vector<std::string_view> simulation = {"DYN-RUN", "DYN-OUTPUTS-FINITE", "DYN-RESET", "DYN-TWO-INSTANCES"};
+  const std::vector<std::string_view> simulation = {"DYN-RUN", "DYN-OUTPUTS-VALID", "DYN-RESET", "DYN-TWO-INSTANCES"};
   const std::vector<std::string_view> rest = {"DYN-FMU-STATE", "DYN-SERIALIZE", "DYN-RESOURCE-URI"};
   for (const char* prerequisite : {"DYN-LOAD", "DYN-INSTANTIATE"}) {
     if (report.outcome(prerequisite) == RuleOutcome::failed) {

@@ -26,7 +26,7 @@ SlaveOptions quietSlave(const DynamicContext& context, const std::string& instan
 // DYN-LOAD, DYN-TYPES-PLATFORM, DYN-VERSION, DYN-INSTANTIATE, DYN-WRONG-GUID,
 // DYN-ILLEGAL-CALL, DYN-ERROR-LOGGED.
 void checkBasics(const DynamicContext& context, FindingSink& sink);
-// DYN-RUN, DYN-OUTPUTS-FINITE, DYN-RESET, DYN-TWO-INSTANCES.
+// DYN-RUN, DYN-OUTPUTS-VALID, DYN-RESET, DYN-TWO-INSTANCES.
 void checkSimulation(const DynamicContext& context, FindingSink& sink);
 // DYN-FMU-STATE.
 void checkFmuState(const DynamicContext& context, FindingSink& sink);

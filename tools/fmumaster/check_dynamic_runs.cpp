@@ -1,4 +1,4 @@
-// DYN-RUN, DYN-OUTPUTS-FINITE, DYN-RESET, DYN-TWO-INSTANCES: the DefaultExperiment run
+// DYN-RUN, DYN-OUTPUTS-VALID, DYN-RESET, DYN-TWO-INSTANCES: the DefaultExperiment run
 // alone, again after fmi2Reset, and in two instances stepped alternately.
 #include <cmath>
 
@@ -9,14 +9,23 @@
 namespace fmumaster::check {
 namespace {
 
-void checkFinite(const Trace& trace, const OutputSet& o, FindingSink& sink) {
-  sink.checked("DYN-OUTPUTS-FINITE");
+void checkValid(const Trace& trace, const OutputSet& o, FindingSink& sink) {
+  sink.checked("DYN-OUTPUTS-VALID");
   for (const Sample& s : trace) {
     for (std::size_t k = 0; k < s.reals.size(); ++k) {
       if (!std::isfinite(s.reals[k])) {
-        sink.fail("DYN-OUTPUTS-FINITE", "at t = " + formatDouble(s.time) + ": \"" + o.reals[k]->name + "\" is " +
-                                            formatDouble(s.reals[k]) + " with status fmi2OK");
+        sink.fail("DYN-OUTPUTS-VALID", "at t = " + formatDouble(s.time) + ": \"" + o.reals[k]->name + "\" is " +
+                                           formatDouble(s.reals[k]) + " with status fmi2OK");
         return;  // the first is the one to look at
+      }
+    }
+    for (std::size_t k = 0; k < s.booleans.size(); ++k) {
+      if (s.booleans[k] != fmi2True && s.booleans[k] != fmi2False) {
+        sink.fail("DYN-OUTPUTS-VALID",
+                  "at t = " + formatDouble(s.time) + ": fmi2GetBoolean gave \"" + o.booleans[k]->name + "\" = " +
+                      std::to_string(s.booleans[k]) + " (the slot held " + std::to_string(kUnwrittenBoolean) +
+                      "), neither fmi2True (1) nor fmi2False (0): is a one-byte bool written into the int?");
+        return;
       }
     }
   }
@@ -81,12 +90,12 @@ void checkSimulation(const DynamicContext& c, FindingSink& sink) {
     if (first.size() < static_cast<std::size_t>(e.steps) + 1) {
       sink.info("DYN-RUN", "the FMU ended the simulation early, at t = " + formatDouble(first.back().time));
     }
-    checkFinite(first, c.outputs, sink);
+    checkValid(first, c.outputs, sink);
     checkReset(slave, c, first, sink);
   } catch (const Error& ex) {
     sink.fail("DYN-RUN", std::string("from ") + formatDouble(e.start) + " to " + formatDouble(e.stop) + " in steps of " +
                              formatDouble(e.step) + ": " + ex.what());
-    for (const char* rule : {"DYN-OUTPUTS-FINITE", "DYN-RESET", "DYN-TWO-INSTANCES"}) sink.skip(rule, "DYN-RUN failed");
+    for (const char* rule : {"DYN-OUTPUTS-VALID", "DYN-RESET", "DYN-TWO-INSTANCES"}) sink.skip(rule, "DYN-RUN failed");
     return;
   }
   checkTwoInstances(c, first, sink);

@@ -3,32 +3,60 @@
 // (file:///path, file:/path), is mandatory. The standard's example has no trailing slash,
 // while masters (fmumaster, FMPy) add one: refusing that is a warning. The checker extracted
 // into a folder with a space in its name, so the path is percent-encoded.
+// Accepting a form is not enough: a model that mangles one form may carry on with defaults
+// instead of its resources. So the outputs after initialization and after the first step
+// must be bitwise those of a reference run that reaches the same folder through a path
+// with nothing to encode (a symbolic link in a temporary folder of the checker's own).
+#include <algorithm>
 #include <filesystem>
+#include <optional>
+#include <string_view>
 
 #include "check_dynamic.hpp"
 #include "error.hpp"
 #include "fmu.hpp"
+#include "temp_dir.hpp"
 
 namespace fmumaster::check {
 
 void checkResourceUris(const DynamicContext& c, FindingSink& sink) {
   sink.checked("DYN-RESOURCE-URI");
-  const std::string& uri = c.resourceUri;  // file:///...
+  const std::string& uri = c.resourceUri;  // file:///... of the folder with a space
+  const TempDir plainFolder("fmumaster-uri-");
+  const std::filesystem::path plain = plainFolder.path() / "resources";
+  std::error_code ec;
+  std::filesystem::create_directory_symlink(std::filesystem::absolute(c.fmu.resourcesDirectory()), plain, ec);
+  if (ec) throw Error("DYN-RESOURCE-URI: cannot link " + plain.string() + ": " + ec.message());
   struct Form {
     const char* name;
     std::string uri;
     Severity severity;
   };
-  const Form forms[] = {{"file:///path", uri, Severity::error},
-                        {"file:/path", "file:" + uri.substr(7), Severity::error},
-                        {"file:///path/", uri + "/", Severity::warning}};
-  for (const auto& [form, text, severity] : forms) {
+  const Form forms[] = {{"file:///path without characters to encode", fileUri(plain), Severity::error},
+                        {"file:///path, percent-encoded", uri, Severity::error},
+                        {"file:/path, percent-encoded", "file:" + uri.substr(7), Severity::error},
+                        {"file:///path/, percent-encoded", uri + "/", Severity::warning}};
+  std::optional<Trace> reference;
+  for (const Form& f : forms) {
+    const auto& [form, text, severity] = f;
     try {
       SlaveOptions options = quietSlave(c, "check-resource-uri");
       options.resourceUri = text;
       Slave slave(c.fmu, std::move(options));
       initialize(slave, c.experiment);
+      Trace trace{sample(slave, c.outputs, c.experiment.start)};
+      stepRange(slave, c.experiment, c.outputs, 0, std::min<std::int64_t>(1, c.experiment.steps), trace);
       slave.terminate();
+      if (&f == &forms[0]) {
+        reference = std::move(trace);
+      } else if (reference) {
+        if (const std::string d = firstDifference(trace, *reference, c.outputs, "through the plain path"); !d.empty()) {
+          sink.report({"DYN-RESOURCE-URI", severity,
+                       std::string("the form ") + form + " (\"" + text + "\") is accepted but gives other outputs " +
+                           d + ": the resources are not read through it (is the URI percent-decoded, RFC 3986?)",
+                       {}});
+        }
+      }
     } catch (const Error& e) {
       sink.report({"DYN-RESOURCE-URI", severity,
                    std::string("the form ") + form + " (\"" + text + "\") is refused: " + e.what(), {}});

@@ -78,8 +78,10 @@ constexpr std::array kRules = {
          "parameters and the states and derivatives with initial approx/calculated, in ascending "
          "index order (sec. 2.2.8)"},
     Rule{"MD-DEPENDENCIES", error, description,
-         "dependencies are ascending 1-based indices in range; dependenciesKind comes with "
-         "dependencies, has as many entries and only kinds legal for the list and type (sec. 2.2.8)"},
+         "dependencies are ascending 1-based indices in range, each a known (inputs, continuous "
+         "states and the independent variable; in InitialUnknowns inputs, variables with initial "
+         "exact and the independent variable); dependenciesKind comes with dependencies, has as "
+         "many entries and only kinds legal for the list and type (sec. 2.2.8)"},
     Rule{"MD-NAMING", error, description,
          "with variableNamingConvention=\"structured\" every name follows the grammar of sec. 2.2.9"},
     // The binary (sec. 2.3 layout, sec. 2.1 / 3.2 / 4.2 functions).
@@ -114,9 +116,10 @@ constexpr std::array kRules = {
     Rule{"DYN-RUN", error, dynamic,
          "setup, initialization, fmi2DoStep from start to stop of the DefaultExperiment, terminate and "
          "free all succeed (sec. 4.2.4 state machine)"},
-    Rule{"DYN-OUTPUTS-FINITE", error, dynamic,
-         "Real outputs are finite after initialization and every step: NaN or Inf with fmi2OK is a "
-         "failure left unreported (sec. 2.1.3)"},
+    Rule{"DYN-OUTPUTS-VALID", error, dynamic,
+         "outputs are valid after initialization and every step: Reals finite (NaN or Inf with "
+         "fmi2OK is a failure left unreported, sec. 2.1.3), Booleans fmi2True or fmi2False "
+         "(sec. 2.1.2)"},
     Rule{"DYN-RESET", error, dynamic,
          "after fmi2Reset a rerun gives bitwise identical outputs: the FMU is as after fmi2Instantiate "
          "(sec. 2.1.6)"},
@@ -131,7 +134,8 @@ constexpr std::array kRules = {
          "reproduces the continuation bitwise (sec. 2.1.8)"},
     Rule{"DYN-RESOURCE-URI", error, dynamic,
          "fmi2Instantiate and initialization accept the resource URI as file:///path and file:/path, "
-         "percent-encoded (sec. 2.1.5, RFC 3986); refusing file:///path/ is a warning"},
+         "percent-encoded, and give the outputs of file:///path after initialization and one step "
+         "(sec. 2.1.5, RFC 3986); failing file:///path/ is a warning"},
     Rule{"DYN-ILLEGAL-CALL", warning, dynamic,
          "fmi2DoStep before initialization returns fmi2Error (sec. 4.2.4 forbids the call; the "
          "required status is not stated verbatim)"},

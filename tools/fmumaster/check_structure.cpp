@@ -1,6 +1,7 @@
 // MD-OUTPUTS, MD-OUTPUTS-ORDER, MD-DERIVATIVES, MD-INITIAL-UNKNOWNS and MD-DEPENDENCIES:
 // the ModelStructure of FMI 2.0 sec. 2.2.8. Indices are 1-based into ModelVariables.
 #include <algorithm>
+#include <optional>
 #include <set>
 
 #include "check_parts.hpp"
@@ -121,8 +122,42 @@ void checkInitialUnknowns(const ModelDescription& md, const std::set<std::uint32
   }
 }
 
+// The continuous-time states: the variables whose derivative is listed in Derivatives;
+// nothing if a derivative attribute is out of range (MD-DERIVATIVE-ATTRIBUTE reports it, and
+// the states cannot be known).
+std::optional<std::set<std::uint32_t>> continuousStates(const ModelDescription& md) {
+  for (const ScalarVariable& v : md.modelVariables) {
+    if (v.derivative && !inRange(md, *v.derivative)) return std::nullopt;
+  }
+  std::set<std::uint32_t> states;
+  for (const Unknown& d : md.derivatives) {
+    if (!inRange(md, d.index)) continue;
+    const std::optional<std::uint32_t>& state = variableAt(md, d.index).derivative;
+    if (state) states.insert(*state);
+  }
+  return states;
+}
+
+// Whether variable `index` may appear in a dependencies list. The knowns are, at
+// communication points and in event and continuous-time mode (fmi2VariableDependency.xsd):
+// "inputs, continuous states and independent variable"; in Initialization Mode
+// (fmi2ModelDescription.xsd, InitialUnknowns): "inputs, variables with initial=exact, and
+// independent variable". Where that cannot be judged (an illegal causality/variability
+// pair has no initial; unknown states), another rule has failed already: no second finding.
+bool isKnown(const ModelDescription& md, const std::uint32_t index, const bool initialization,
+             const std::optional<std::set<std::uint32_t>>& states) {
+  const ScalarVariable& v = variableAt(md, index);
+  if (v.causality == Causality::input || v.causality == Causality::independent) return true;
+  if (initialization) {
+    const std::optional<Initial> initial = effectiveInitial(v);
+    return !initial || *initial == Initial::exact;
+  }
+  return !states || states->contains(index);
+}
+
 void checkDependencies(const ModelDescription& md, const std::vector<Unknown>& list, const char* element,
                        const bool initialization, FindingSink& sink) {
+  const std::optional<std::set<std::uint32_t>> states = continuousStates(md);
   for (const Unknown& u : list) {
     const Location where = descriptionLine(u.line);
     const std::string what = std::string(element) + " Unknown " + std::to_string(u.index);
@@ -139,8 +174,18 @@ void checkDependencies(const ModelDescription& md, const std::vector<Unknown>& l
       if (!inRange(md, deps[k])) {
         sink.fail("MD-DEPENDENCIES", what + ": dependency " + std::to_string(deps[k]) + " is not a variable index (1 to " +
                                          std::to_string(md.modelVariables.size()) + ")", where);
-      } else if (k > 0 && deps[k] <= deps[k - 1]) {
+        continue;
+      }
+      if (k > 0 && deps[k] <= deps[k - 1]) {
         sink.fail("MD-DEPENDENCIES", what + ": dependencies are not strictly ascending", where);
+      }
+      if (!isKnown(md, deps[k], initialization, states)) {
+        sink.fail("MD-DEPENDENCIES",
+                  what + ": dependency " + describe(md, deps[k]) + " is not a known: " +
+                      (initialization ? "in InitialUnknowns only inputs, variables with initial exact and the "
+                                        "independent variable are"
+                                      : "only inputs, continuous states and the independent variable are"),
+                  where);
       }
     }
     // Sec. 2.2.8: "dependent" for any unknown; the linear kinds only for Real unknowns, and

@@ -62,7 +62,7 @@ Sample sample(Slave& slave, const OutputSet& o, const double time) {
   s.time = time;
   s.reals.resize(o.realVr.size());
   s.integers.resize(o.integerVr.size());
-  s.booleans.resize(o.booleanVr.size());
+  s.booleans.assign(o.booleanVr.size(), kUnwrittenBoolean);
   if (!o.realVr.empty()) slave.getReal(o.realVr, s.reals);
   if (!o.integerVr.empty()) slave.getInteger(o.integerVr, s.integers);
   if (!o.booleanVr.empty()) slave.getBoolean(o.booleanVr, s.booleans);

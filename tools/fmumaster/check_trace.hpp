@@ -23,6 +23,10 @@ struct OutputSet {
   std::vector<fmi2ValueReference> realVr, integerVr, booleanVr, stringVr;
 };
 
+// What a Boolean slot holds before fmi2GetBoolean: neither fmi2True nor fmi2False, so an FMU
+// that writes a C bool (one byte) into the four-byte fmi2Boolean is seen.
+inline constexpr fmi2Boolean kUnwrittenBoolean = 0x5A5A5A5A;
+
 struct Sample {
   double time = 0.0;
   std::vector<fmi2Real> reals;
