@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <optional>
-#include <string_view>
 
 #include "check_dynamic.hpp"
 #include "error.hpp"
@@ -27,35 +26,41 @@ void checkResourceUris(const DynamicContext& c, FindingSink& sink) {
   std::error_code ec;
   std::filesystem::create_directory_symlink(std::filesystem::absolute(c.fmu.resourcesDirectory()), plain, ec);
   if (ec) throw Error("DYN-RESOURCE-URI: cannot link " + plain.string() + ": " + ec.message());
+  // Initialization and one step through `resourceUri`; throws Error if the FMU refuses.
+  const auto run = [&](const std::string& resourceUri) {
+    SlaveOptions options = quietSlave(c, "check-resource-uri");
+    options.resourceUri = resourceUri;
+    Slave slave(c.fmu, std::move(options));
+    initialize(slave, c.experiment);
+    Trace trace{sample(slave, c.outputs, c.experiment.start)};
+    stepRange(slave, c.experiment, c.outputs, 0, std::min<std::int64_t>(1, c.experiment.steps), trace);
+    slave.terminate();
+    return trace;
+  };
+  std::optional<Trace> reference;
+  try {
+    reference = run(fileUri(plain));
+  } catch (const Error& e) {
+    sink.fail("DYN-RESOURCE-URI", "the form file:///path (\"" + fileUri(plain) +
+                                      "\", nothing to encode) is refused: " + std::string(e.what()));
+  }
   struct Form {
     const char* name;
     std::string uri;
     Severity severity;
   };
-  const Form forms[] = {{"file:///path without characters to encode", fileUri(plain), Severity::error},
-                        {"file:///path, percent-encoded", uri, Severity::error},
+  const Form forms[] = {{"file:///path, percent-encoded", uri, Severity::error},
                         {"file:/path, percent-encoded", "file:" + uri.substr(7), Severity::error},
                         {"file:///path/, percent-encoded", uri + "/", Severity::warning}};
-  std::optional<Trace> reference;
-  for (const Form& f : forms) {
-    const auto& [form, text, severity] = f;
+  for (const auto& [form, text, severity] : forms) {
     try {
-      SlaveOptions options = quietSlave(c, "check-resource-uri");
-      options.resourceUri = text;
-      Slave slave(c.fmu, std::move(options));
-      initialize(slave, c.experiment);
-      Trace trace{sample(slave, c.outputs, c.experiment.start)};
-      stepRange(slave, c.experiment, c.outputs, 0, std::min<std::int64_t>(1, c.experiment.steps), trace);
-      slave.terminate();
-      if (&f == &forms[0]) {
-        reference = std::move(trace);
-      } else if (reference) {
-        if (const std::string d = firstDifference(trace, *reference, c.outputs, "through the plain path"); !d.empty()) {
-          sink.report({"DYN-RESOURCE-URI", severity,
-                       std::string("the form ") + form + " (\"" + text + "\") is accepted but gives other outputs " +
-                           d + ": the resources are not read through it (is the URI percent-decoded, RFC 3986?)",
-                       {}});
-        }
+      const Trace trace = run(text);
+      if (!reference) continue;
+      if (const std::string d = firstDifference(trace, *reference, c.outputs, "through the plain path"); !d.empty()) {
+        sink.report({"DYN-RESOURCE-URI", severity,
+                     std::string("the form ") + form + " (\"" + text + "\") is accepted but gives other outputs " + d +
+                         ": the resources are not read through it (is the URI percent-decoded, RFC 3986?)",
+                     {}});
       }
     } catch (const Error& e) {
       sink.report({"DYN-RESOURCE-URI", severity,

@@ -156,8 +156,8 @@ bool isKnown(const ModelDescription& md, const std::uint32_t index, const bool i
 }
 
 void checkDependencies(const ModelDescription& md, const std::vector<Unknown>& list, const char* element,
-                       const bool initialization, FindingSink& sink) {
-  const std::optional<std::set<std::uint32_t>> states = continuousStates(md);
+                       const bool initialization, const std::optional<std::set<std::uint32_t>>& states,
+                       FindingSink& sink) {
   for (const Unknown& u : list) {
     const Location where = descriptionLine(u.line);
     const std::string what = std::string(element) + " Unknown " + std::to_string(u.index);
@@ -211,9 +211,10 @@ void checkModelStructure(const ModelDescription& md, FindingSink& sink) {
   checkOutputs(md, sink);
   checkInitialUnknowns(md, checkDerivatives(md, sink), sink);
   sink.checked("MD-DEPENDENCIES");
-  checkDependencies(md, md.outputs, "Outputs", false, sink);
-  checkDependencies(md, md.derivatives, "Derivatives", false, sink);
-  checkDependencies(md, md.initialUnknowns, "InitialUnknowns", true, sink);
+  const std::optional<std::set<std::uint32_t>> states = continuousStates(md);
+  checkDependencies(md, md.outputs, "Outputs", false, states, sink);
+  checkDependencies(md, md.derivatives, "Derivatives", false, states, sink);
+  checkDependencies(md, md.initialUnknowns, "InitialUnknowns", true, states, sink);
 }
 
 }  // namespace fmumaster::check
