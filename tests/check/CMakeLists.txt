@@ -50,9 +50,16 @@ endforeach()
 gtest_discover_tests(fmumaster_check_tests TEST_PREFIX "check." DISCOVERY_TIMEOUT 30
   PROPERTIES TIMEOUT 900)
 
-# The command line end to end on the fixture FMU of the FMI layer.
+# The command line end to end on the fixture FMU of the FMI layer, with the XSD where the
+# shared/ test data lies beside the clone (like the other schema tests, without it otherwise).
 if(TARGET FirstOrderTest_fmu)
+  set(schema_option "")
+  if(EXISTS ${GP_SHARED_DIR}/fmi2-schema/fmi2ModelDescription.xsd)
+    set(schema_option --schema ${GP_SHARED_DIR}/fmi2-schema)
+  else()
+    message(STATUS "check.cli.FirstOrderTest: no ${GP_SHARED_DIR}/fmi2-schema, runs without --schema")
+  endif()
   add_test(NAME check.cli.FirstOrderTest
-    COMMAND fmumaster check --schema ${GP_SHARED_DIR}/fmi2-schema ${GP_FMU_OUTPUT_DIR}/FirstOrderTest.fmu)
+    COMMAND fmumaster check ${schema_option} ${GP_FMU_OUTPUT_DIR}/FirstOrderTest.fmu)
   set_tests_properties(check.cli.FirstOrderTest PROPERTIES PASS_REGULAR_EXPRESSION "; 0 errors, ")
 endif()
