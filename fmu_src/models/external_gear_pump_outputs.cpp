@@ -34,9 +34,9 @@ constexpr std::array<int (*)(const S&), 6> kModeKind{modeKind<0>, modeKind<1>, m
 static_assert(dynamics::kDofs == 6);
 }  // namespace
 
-std::vector<InputBinding> inputs() {
+std::vector<InputBinding> inputs(PortCoupling coupling) {
   const PumpInputs u{};
-  return {
+  std::vector<InputBinding> rows{
       {realInput("shaft.speed", u.shaftSpeed, "rad/s", "rpm", {-1e4, 1e4},
                  "Drive shaft speed (positive pumps from inlet to outlet)"),
        [](PumpInputs& x) -> double& { return x.shaftSpeed; },
@@ -56,9 +56,32 @@ std::vector<InputBinding> inputs() {
        [](PumpInputs& x) -> double& { return x.outletTemperature; },
        [](PumpInputRates& r) -> double& { return r.outletTemperature; }},
   };
+  if (coupling == PortCoupling::pressure) return rows;
+  // The ends of transmission lines: the port pressures give way to the wave variables and
+  // the lines' impedances (PumpInputs), in their place in the table.
+  const auto wave = [&](std::size_t row, const char* port) {
+    md::Variable& c = rows[row].variable;
+    c.name = std::string(port) + ".c";
+    c.min = -1e8;
+    c.description = std::string("Wave variable c of the transmission line at the ") + port +
+                    " port: the port pressure is c + Zc m, m the mass flow into the line";
+  };
+  wave(1, "inlet");
+  wave(2, "outlet");
+  rows.insert(rows.begin() + 3,
+              {{realInput("outlet.Zc", 0.0, "Pa.s/kg", "", {0.0, 1e12},
+                          "Characteristic impedance of the outlet line for mass flow (a / A of the line)"),
+                [](PumpInputs& x) -> double& { return x.outletImpedance; },
+                [](PumpInputRates& r) -> double& { return r.outletImpedance; }}});
+  rows.insert(rows.begin() + 2,
+              {{realInput("inlet.Zc", 0.0, "Pa.s/kg", "", {0.0, 1e12},
+                          "Characteristic impedance of the inlet line for mass flow (a / A of the line)"),
+                [](PumpInputs& x) -> double& { return x.inletImpedance; },
+                [](PumpInputRates& r) -> double& { return r.inletImpedance; }}});
+  return rows;
 }
 
-std::vector<RealOutputBinding> realOutputs() {
+std::vector<RealOutputBinding> realOutputs(PortCoupling coupling) {
   std::vector<RealOutputBinding> rows{
       // Ports and shaft, instantaneous.
       {realOutput("inlet.V_flow", "m3/s", "L/min", V{"inlet.p", "inlet.T"},
@@ -318,6 +341,29 @@ std::vector<RealOutputBinding> realOutputs() {
                                    " of the gears (6 DOF, linearised about the mean loads of the last complete "
                                    "revolution; 0 before it)"),
                     kNaturalFrequency[i]});
+  if (coupling == PortCoupling::pressure) return rows;
+  // At the ends of transmission lines the port pressures are outputs, solved with the port
+  // flows, and what depended on a port pressure depends on that line's c and Zc.
+  for (RealOutputBinding& row : rows) {
+    V depends;
+    for (const std::string& name : row.variable.dependsOn) {
+      if (name == "inlet.p" || name == "outlet.p") {
+        const std::string port = name.substr(0, name.size() - 2);
+        depends.push_back(port + ".c");
+        depends.push_back(port + ".Zc");
+      } else {
+        depends.push_back(name);
+      }
+    }
+    row.variable.dependsOn = std::move(depends);
+  }
+  rows.insert(rows.begin(),
+              {{realOutput("inlet.p", "Pa", "bar", V{"inlet.c", "inlet.Zc", "inlet.T"},
+                           "Pressure at the inlet port, c + Zc m of the inlet line"),
+                [](const S& s) { return s.flows.inletPortPressure; }},
+               {realOutput("outlet.p", "Pa", "bar", V{"outlet.c", "outlet.Zc", "inlet.T"},
+                           "Pressure at the outlet port, c + Zc m of the outlet line"),
+                [](const S& s) { return s.flows.outletPortPressure; }}});
   return rows;
 }
 

@@ -48,8 +48,13 @@ struct InputBinding {
   double& (*rate)(pump::PumpInputRates&);
 };
 
-std::vector<InputBinding> inputs();
-std::vector<RealOutputBinding> realOutputs();
+// How the ports meet the circuit: at the pressure it imposes (inputs inlet.p, outlet.p;
+// the ExternalGearPump FMU) or as the ends of transmission lines (inputs inlet.c,
+// inlet.Zc, outlet.c, outlet.Zc and outputs inlet.p, outlet.p; ExternalGearPumpTLM).
+enum class PortCoupling { pressure, transmissionLine };
+
+std::vector<InputBinding> inputs(PortCoupling coupling = PortCoupling::pressure);
+std::vector<RealOutputBinding> realOutputs(PortCoupling coupling = PortCoupling::pressure);
 std::vector<IntegerOutputBinding> integerOutputs();
 std::vector<GeometryBinding> geometryParameters();
 

@@ -8,16 +8,18 @@
 namespace gp::models::egp {
 namespace {
 
-// The inputs and their rates in a fixed order: speed, inlet p, outlet p, inlet T, outlet T.
+// The inputs and their rates in a fixed order: speed, inlet p, outlet p, inlet T, outlet T,
+// inlet and outlet line impedance.
 template <class Inputs, class F>
 void forEachInput(Inputs& u, F&& f) {
-  for (auto* x : {&u.shaftSpeed, &u.inletPressure, &u.outletPressure, &u.inletTemperature, &u.outletTemperature})
+  for (auto* x : {&u.shaftSpeed, &u.inletPressure, &u.outletPressure, &u.inletTemperature, &u.outletTemperature,
+                  &u.inletImpedance, &u.outletImpedance})
     f(*x);
 }
 template <class Rates, class F>
 void forEachRate(Rates& r, F&& f) {
   for (auto* x : {&r.shaftAcceleration, &r.inletPressure, &r.outletPressure, &r.inletTemperature,
-                  &r.outletTemperature})
+                  &r.outletTemperature, &r.inletImpedance, &r.outletImpedance})
     f(*x);
 }
 

@@ -414,17 +414,21 @@ std::vector<BooleanParameterBinding> booleanParameters() {
   };
 }
 
-md::ModelInfo describe() {
+md::ModelInfo describe(PortCoupling coupling) {
   md::ModelInfo info;
-  info.modelName = "ExternalGearPump";
-  info.modelIdentifier = "ExternalGearPump";
+  const bool lines = coupling == PortCoupling::transmissionLine;
+  info.modelName = lines ? "ExternalGearPumpTLM" : "ExternalGearPump";
+  info.modelIdentifier = info.modelName;
   info.description =
       "Involute external gear pump (spur or helical), lumped-parameter model of every tooth-space volume "
       "(paper 002 / HYGESim): ports, relief grooves, tip, lateral and drain leakage, shaft torque, and the "
       "thermal model: pressure and temperature of every control volume with friction heat.";
+  if (lines)
+    info.description += " Ports as the ends of transmission lines (TLM): the wave variable c and the impedance "
+                        "Zc of each line in, the port pressure c + Zc m and the flows out.";
   info.defaultExperiment = {0.0, 0.1, 2e-3, 1e-4};
   // Every co-simulation capability of FMI 2.0 but asynchronous steps and directional
-  // derivatives (fmu_src/fmi2/README.md; the model side in ExternalGearPump.cpp).
+  // derivatives (fmu_src/fmi2/README.md; the model side in external_gear_pump_model.cpp).
   info.canHandleVariableCommunicationStepSize = true;
   info.canInterpolateInputs = true;
   info.maxOutputDerivativeOrder = 1;
@@ -437,8 +441,8 @@ md::ModelInfo describe() {
   // row (external_gear_pump_outputs.cpp and the parameter tables above).
   info.enumerations = enumerationTypes();
   auto& vars = info.variables;
-  for (auto& b : inputs()) vars.push_back(b.variable);
-  for (auto& b : realOutputs()) vars.push_back(b.variable);
+  for (auto& b : inputs(coupling)) vars.push_back(b.variable);
+  for (auto& b : realOutputs(coupling)) vars.push_back(b.variable);
   for (auto& b : integerOutputs()) vars.push_back(b.variable);
   for (auto& b : realParameters()) vars.push_back(b.variable);
   for (auto& b : integerParameters()) vars.push_back(b.variable);

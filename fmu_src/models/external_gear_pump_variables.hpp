@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "model_description/model_info.hpp"
+#include "models/external_gear_pump_outputs.hpp"
 #include "pump/pump_parameters.hpp"
 
 namespace gp::models::egp {
@@ -45,6 +46,8 @@ std::vector<StringParameterBinding> stringParameters();
 std::vector<IntegerParameterBinding> integerParameters();
 std::vector<BooleanParameterBinding> booleanParameters();
 
-md::ModelInfo describe();
+// The ExternalGearPump FMU's description, or with transmission-line ports the
+// ExternalGearPumpTLM's (external_gear_pump_outputs.hpp: PortCoupling).
+md::ModelInfo describe(PortCoupling coupling);
 
 }  // namespace gp::models::egp

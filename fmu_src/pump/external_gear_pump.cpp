@@ -104,7 +104,7 @@ void ExternalGearPump::quadratureRates(const simulation::TrajectoryPoint& at, st
   qdot[qInletVolume] = f.inletVolumeFlow;
   qdot[qOutletVolume] = f.outletVolumeFlow;
   qdot[qShaftWork] = f.shaftTorque * u.shaftSpeed;
-  qdot[qHydraulicWork] = (u.outletPressure - u.inletPressure) * f.outletVolumeFlow;
+  qdot[qHydraulicWork] = (f.outletPortPressure - f.inletPortPressure) * f.outletVolumeFlow;
   qdot[qTorqueTime] = f.shaftTorque;
   qdot[qTipLeakage] = f.tipLeakage;
   qdot[qLateralLeakage] = f.lateralLeakage;

@@ -106,6 +106,9 @@ class ExternalGearPump final : public simulation::PumpModel {
   // Dynamic gears: their vibratory rotation rates are relative to the rigid rotation.
   void onShaftSpeedStep(double from, double to, std::span<double> y) const override;
   void onRestart() const override;
+  PumpInputs portInputs(const simulation::TrajectoryPoint& at, std::span<const double> y) const override {
+    return network_->portInputs(at.inputs, y);
+  }
 
  private:
   ExternalGearPumpParameters parameters_;

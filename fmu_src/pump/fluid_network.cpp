@@ -74,6 +74,8 @@ FluidNetwork::FluidNetwork(const ExternalGearPumpParameters& parameters, const P
       gearsMove_(parameters.micromotion.gearMotion == static_cast<int>(GearMotion::quasiStatic)),
       layout_(layoutOf(parameters, kinematics)), connections_(connectionsOf(parameters, geometry, fluid_)),
       accumulator_(volumeIndexing(layout_)) {
+  for (const auto& connection : connections_)
+    if (const auto* ports = dynamic_cast<const connections::Ports*>(connection.get())) ports_ = ports;
   friction_.setFluid(&fluid_);
   if (layout_.dynamicGears) {
     // The bodies' masses and inertias as the natural frequencies use them.
@@ -156,7 +158,26 @@ void FluidNetwork::updateLineStates(const PumpInputs& in) const {
   linesValid_ = true;
 }
 
-void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<const double> y,
+PumpInputs FluidNetwork::portInputs(const PumpInputs& in, std::span<const double> y) const {
+  if (!in.transmissionLines()) return in;
+  updateStates(y, in.inletTemperature, false);
+  PumpInputs u = in;
+  const NetworkLayout& L = layout_;
+  const auto chamber = [&](int k) -> std::pair<double, const fluid::FluidState&> {
+    return {y[static_cast<std::size_t>(L.pressureIndex(k))], state_[static_cast<std::size_t>(k)]};
+  };
+  if (in.inletImpedance != 0.0) {
+    const auto [p, s] = chamber(L.inletChamber());
+    u.inletPressure = ports_->linePressure(true, p, s, in.inletPressure, in.inletImpedance, in.inletTemperature);
+  }
+  if (in.outletImpedance != 0.0) {
+    const auto [p, s] = chamber(L.outletChamber());
+    u.outletPressure = ports_->linePressure(false, p, s, in.outletPressure, in.outletImpedance, in.outletTemperature);
+  }
+  return u;
+}
+
+void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& lineInputs, std::span<const double> y,
                             std::span<double> rates, NetworkFlows& out, solvers::JacobianView* jac,
                             bool withOutputs, double shaftAcceleration) const {
   const NetworkLayout& L = layout_;
@@ -164,7 +185,11 @@ void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& in, std::span<c
   const bool dynamic = dynamicGears_ != nullptr;
   out = NetworkFlows{};
   updateSamples(shaftAngle);
-  updateStates(y, in.inletTemperature, balances);
+  updateStates(y, lineInputs.inletTemperature, balances);
+  // From here on every part sees the port pressures (the line pressures of TLM ports).
+  const PumpInputs in = portInputs(lineInputs, y);
+  out.inletPortPressure = in.inletPressure;
+  out.outletPortPressure = in.outletPressure;
   updateLineStates(in);
   const auto vn = static_cast<std::size_t>(L.volumeCount());
   solvers::JacobianView* jacobian = balances ? jac : nullptr;

@@ -17,6 +17,7 @@
 #include "fluid/flow_accumulator.hpp"
 #include "fluid/fluid_properties.hpp"
 #include "pump/connections/connection.hpp"
+#include "pump/connections/ports.hpp"
 #include "pump/friction/friction_losses.hpp"
 #include "pump/geometry/tooth_space_kinematics.hpp"
 #include "pump/micromotion/dynamic_gears.hpp"
@@ -58,6 +59,11 @@ class FluidNetwork {
   // the inlet temperature; dynamic gears in their static equilibrium under the mean loads
   // of that start over one gear pitch (paper 001).
   std::vector<double> initialState(double shaftAngle, const PumpInputs& inputs) const;
+  // The inputs as the ports see them at this state: unchanged for ports at an imposed
+  // pressure; at the end of a transmission line (an impedance > 0) the pressure fields
+  // become the line pressures p = c + Z_c m (Ports::linePressure). evaluate() does this
+  // itself; the error weights and the outputs ask for it.
+  PumpInputs portInputs(const PumpInputs& inputs, std::span<const double> state) const;
   // PumpModel::onRestart: every connection forgets the solves it reuses, so a restored run
   // computes what the original computes.
   void forgetCaches() const;
@@ -95,6 +101,7 @@ class FluidNetwork {
   std::unique_ptr<const micromotion::DynamicGears> dynamicGears_;  // GearMotion::dynamic, else null
   NetworkLayout layout_;
   std::vector<std::unique_ptr<const connections::Connection>> connections_;
+  const connections::Ports* ports_ = nullptr;  // the one of connections_, for the line pressures
   std::vector<double> ambientShare_;  // share of the ambient conductance per volume
   // Scratch per evaluation, sized once: no allocation in the right-hand side.
   mutable fluid::FlowAccumulator accumulator_;

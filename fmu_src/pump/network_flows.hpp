@@ -39,6 +39,10 @@ struct LateralFilmFlows {
 };
 
 struct NetworkFlows {
+  // Pa, the pressures at the ports: the inputs, or at the end of a transmission line the
+  // line pressures solved with the port flows (FluidNetwork::portInputs).
+  double inletPortPressure = 0;
+  double outletPortPressure = 0;
   double inletMassFlow = 0;    // kg/s from the inlet line into the pump
   double outletMassFlow = 0;   // kg/s from the pump into the outlet line
   double inletVolumeFlow = 0;  // m3/s, at the inlet line's density

@@ -12,6 +12,8 @@ PumpInputs rampedInputs(const PumpInputs& u, const PumpInputRates& r, double dt)
   v.outletPressure += r.outletPressure * dt;
   v.inletTemperature += r.inletTemperature * dt;
   v.outletTemperature += r.outletTemperature * dt;
+  v.inletImpedance += r.inletImpedance * dt;
+  v.outletImpedance += r.outletImpedance * dt;
   return v;
 }
 

@@ -50,6 +50,13 @@ class PumpModel {
   // starts, reused film solves) is forgotten, so that a run continued from a snapshot and
   // one restored from it compute the same numbers. Default: nothing kept.
   virtual void onRestart() const {}
+  // The inputs as the ports see them at state y (the error weights' references): ports at
+  // the end of a transmission line have their pressure from the wave variable and the
+  // port flow. Default: the inputs themselves.
+  virtual PumpInputs portInputs(const TrajectoryPoint& at, std::span<const double> y) const {
+    (void)y;
+    return at.inputs;
+  }
 };
 
 }  // namespace gp::simulation

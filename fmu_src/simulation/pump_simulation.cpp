@@ -43,8 +43,10 @@ PumpSimulation::PumpSimulation(PumpModel& model, const SimulationOptions& option
 }
 
 void PumpSimulation::errorWeights(double t, std::span<const double> y, std::span<double> w) const {
-  // The references at the time of y (they ramp with the inputs).
-  const PumpInputs line = inputsAt(t);
+  // The references at the time of y (they ramp with the inputs; at the end of a line
+  // they follow the port flow).
+  const PumpInputs u = inputsAt(t);
+  const PumpInputs line = u.transmissionLines() ? model_.portInputs({t, angleAt(t), u}, y) : u;
   const StateLayout& layout = model_.stateLayout();
   const std::vector<double>& atol = layout.absoluteTolerances();
   const double rtol = options_.relativeTolerance;

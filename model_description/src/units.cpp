@@ -44,6 +44,8 @@ constexpr UnitDefinition kUnits[] = {
     {"Pa", {.kg = 1, .m = -1, .s = -2}, kPa},
     {"1/Pa", {.kg = -1, .m = 1, .s = 2}, {}},
     {"Pa.s", {.kg = 1, .m = -1, .s = -1}, kPaS},
+    // A transmission line's characteristic impedance for mass flow, Z_c = a / A.
+    {"Pa.s/kg", {.m = -1, .s = -1}, {}},
     {"m2/s", {.m = 2, .s = -1}, kM2PerS},
     {"N", {.kg = 1, .m = 1, .s = -2}, {}},
     {"N/m", {.kg = 1, .s = -2}, {}},

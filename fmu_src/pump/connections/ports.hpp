@@ -8,6 +8,7 @@
 
 #include "fluid/fluid_properties.hpp"
 #include "pump/connections/connection.hpp"
+#include "pump/gaps/gap_flow.hpp"
 
 namespace gp::pump::connections {
 
@@ -19,7 +20,21 @@ class Ports final : public Connection {
   Ports& operator=(const Ports&) = delete;
   void apply(const NetworkContext& c, fluid::FlowAccumulator& acc, ConnectionResults& r) const override;
 
+  // A port at the end of a transmission line (PumpInputs: a line impedance Z_c > 0): the
+  // line pressure p at which the port's flow m into the line satisfies the line's
+  // characteristic p = c + Z_c m (Krus et al. 1990, the TLM element of Hopsan), with the
+  // chamber at (chamberPressure, chamber) and the line's fluid at (p, lineTemperature).
+  // g(p) = p - c - Z_c m(p) rises strictly (dg/dp = 1 + Z_c G, G the orifice's
+  // conductance), and its root lies between c and the chamber pressure: Newton, kept
+  // inside that bracket by bisection. Converged to 1e-9 of the pressure (about 1 mPa at
+  // 100 bar), from the same start every time, so the result is a function of its arguments.
+  double linePressure(bool inlet, double chamberPressure, const fluid::FluidState& chamber, double waveVariable,
+                      double impedance, double lineTemperature) const;
+
  private:
+  // Mass flow from the line at linePressure into the chamber, and its conductance.
+  gaps::GapFlow portFlow(bool inlet, double linePressure, const fluid::FluidState& line, double chamberPressure,
+                         const fluid::FluidState& chamber) const;
   double outflowTemperature(const NetworkContext& c, int chamber, double linePressure, double startTemperature) const;
   OrificeParameters law_;
   double inletArea_, outletArea_;
