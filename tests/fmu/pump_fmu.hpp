@@ -22,20 +22,26 @@ inline const fmumaster::Fmu& pumpFmu() {
   return fmu;
 }
 
+// The pump with transmission-line ports (inputs inlet.c, inlet.Zc, outlet.c, outlet.Zc).
+inline const fmumaster::Fmu& tlmPumpFmu() {
+  static const fmumaster::Fmu fmu{std::filesystem::path(GP_FMU_DIR) / "ExternalGearPumpTLM.fmu"};
+  return fmu;
+}
+
 class PumpInstance {
  public:
-  explicit PumpInstance(const std::string& name = "pump") {
+  explicit PumpInstance(const std::string& name = "pump", const fmumaster::Fmu& fmu = pumpFmu()) : fmu_(&fmu) {
     fmumaster::SlaveOptions options;
     options.instanceName = name;
     options.logSink = [this](const fmumaster::LogMessage& m) { log += m.message + "\n"; };
-    slave_ = std::make_unique<fmumaster::Slave>(pumpFmu(), options);
+    slave_ = std::make_unique<fmumaster::Slave>(fmu, options);
   }
 
   fmumaster::Slave& slave() { return *slave_; }
   std::string log;
 
   const fmumaster::ScalarVariable& variable(const std::string& name) const {
-    const auto* v = pumpFmu().description().findVariable(name);
+    const auto* v = fmu_->description().findVariable(name);
     if (!v) throw std::runtime_error("no variable " + name);
     return *v;
   }
@@ -103,6 +109,7 @@ class PumpInstance {
   }
 
  private:
+  const fmumaster::Fmu* fmu_;
   std::unique_ptr<fmumaster::Slave> slave_;
   long steps_ = 0;
   double coarseTime_ = 0;  // time advanced by advanceCoarse
