@@ -3,6 +3,7 @@
 # libcosim: archive, description, slave, observer, algorithm) and must stay free of check and
 # cli: co-simulation of several FMUs will be built on it alone. Includes are written from
 # this folder ("core/slave.hpp"), so a name says which part it comes from.
+find_package(Threads REQUIRED)
 add_library(fmumaster_core STATIC
   core/error.cpp
   core/temp_dir.cpp
@@ -18,12 +19,25 @@ add_library(fmumaster_core STATIC
   core/input_table.cpp
   core/recorder.cpp
   core/algorithm.cpp
-  core/progress.cpp)
+  core/progress.cpp
+  core/ssp_xml.cpp
+  core/ssp_source.cpp
+  core/ssp_parameters.cpp
+  core/ssp_reader.cpp
+  core/system.cpp
+  core/system_graph.cpp
+  core/worker_pool.cpp
+  core/fmu_states.cpp
+  core/coupling.cpp
+  core/cosim.cpp
+  core/cosim_adaptive.cpp
+  core/step_log.cpp
+  core/system_recorder.cpp)
 target_include_directories(fmumaster_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_CURRENT_SOURCE_DIR}/../../fmu_src/fmi2/include)
 target_compile_features(fmumaster_core PUBLIC cxx_std_20)
-target_link_libraries(fmumaster_core PUBLIC PkgConfig::MINIZIP LibXml2::LibXml2 ${CMAKE_DL_LIBS})
+target_link_libraries(fmumaster_core PUBLIC PkgConfig::MINIZIP LibXml2::LibXml2 Threads::Threads ${CMAKE_DL_LIBS})
 
 # The include root is shared, so the compiler would not notice core reaching into check or
 # cli, nor check into cli: refuse it at configure time.
@@ -79,7 +93,8 @@ add_library(fmumaster_cli STATIC
   cli/cli_args.cpp
   cli/cli_info.cpp
   cli/cli_simulate.cpp
-  cli/cli_check.cpp)
+  cli/cli_check.cpp
+  cli/cli_cosim.cpp)
 target_link_libraries(fmumaster_cli PUBLIC fmumaster_check)
 
 add_executable(fmumaster cli/main.cpp)

@@ -30,8 +30,39 @@ struct SimulateOptions {
   bool logFmiCalls = false;
 };
 
+// The whole text as a number, or Error naming the option.
+double parseNumberArgument(const std::string& option, const std::string& text);
+
 // Parses the arguments after "simulate". Throws Error on unknown or incomplete options.
 SimulateOptions parseSimulateArguments(const std::vector<std::string>& args);
+
+struct CosimCommandOptions {
+  std::string system;                 // .ssp or .ssd
+  std::optional<std::string> algorithm;  // jacobi, gauss-seidel, adaptive
+  std::optional<double> startTime;
+  std::optional<double> stopTime;
+  std::optional<double> step;
+  double tolerance = 1e-4;
+  std::optional<double> minStep;
+  std::optional<double> maxStep;
+  bool solveLoops = false;
+  int maxLoopIterations = 100;
+  unsigned threads = 1;
+  std::vector<std::pair<std::string, std::string>> parameters;  // COMPONENT.NAME VALUE
+  std::vector<std::string> outputVariables;                     // COMPONENT.NAME; empty: connections
+  std::string outputFile;    // empty: standard output
+  std::string stepLog;       // --step-log FILE
+  std::string stepSequence;  // --step-sequence FILE
+  bool stats = false;
+  bool loggingOn = false;
+};
+
+// Parses the arguments after "cosim". Throws Error on unknown or incomplete options.
+CosimCommandOptions parseCosimArguments(const std::vector<std::string>& args);
+// Exit code: 0 clean, 1 warnings (FMU warnings, steps forced at the minimum step, an FMU
+// ended the run), 2 error (a message "error:" for the system and options, "FMU failure:"
+// naming the component for a failed FMI call).
+int runCosim(const CosimCommandOptions& options, std::ostream& out, std::ostream& err);
 
 struct CheckCommandOptions {
   check::CheckOptions check;

@@ -7,9 +7,8 @@
 #include "core/error.hpp"
 
 namespace fmumaster {
-namespace {
 
-double parseTime(const std::string& option, const std::string& text) {
+double parseNumberArgument(const std::string& option, const std::string& text) {
   double value = 0.0;
   const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (text.empty() || ec != std::errc() || ptr != text.data() + text.size()) {
@@ -17,8 +16,6 @@ double parseTime(const std::string& option, const std::string& text) {
   }
   return value;
 }
-
-}  // namespace
 
 SimulateOptions parseSimulateArguments(const std::vector<std::string>& args) {
   SimulateOptions o;
@@ -31,11 +28,11 @@ SimulateOptions parseSimulateArguments(const std::vector<std::string>& args) {
       return args[++i];
     };
     if (a == "--start-time") {
-      o.startTime = parseTime(a, value());
+      o.startTime = parseNumberArgument(a, value());
     } else if (a == "--stop-time") {
-      o.stopTime = parseTime(a, value());
+      o.stopTime = parseNumberArgument(a, value());
     } else if (a == "--output-interval") {
-      o.outputInterval = parseTime(a, value());
+      o.outputInterval = parseNumberArgument(a, value());
     } else if (a == "--start-value") {
       const std::string& name = value(2);
       o.startValues.emplace_back(name, args[++i]);
@@ -68,6 +65,7 @@ void printUsage(std::ostream& out) {
          "  fmumaster info FMU                 model, capabilities, default experiment, variables\n"
          "  fmumaster simulate [options] FMU   fixed communication step simulation\n"
          "  fmumaster check [options] FMU      FMI 2.0 compliance check (rules: tools/fmumaster/README.md)\n"
+         "  fmumaster cosim [options] SYSTEM   co-simulation of the FMUs of an SSP 1.0 system (.ssp or .ssd)\n"
          "  fmumaster --help\n"
          "\n"
          "simulate options (defaults from the FMU's DefaultExperiment):\n"
@@ -80,6 +78,24 @@ void printUsage(std::ostream& out) {
          "  --output-variable NAME     variable to record (repeatable; default: all outputs)\n"
          "  --logging-on               instantiate with loggingOn and print the FMU's log\n"
          "  --log-fmi-calls            print every FMI call with its arguments and status\n"
+         "\n"
+         "cosim options (defaults from the system's DefaultExperiment):\n"
+         "  --algorithm A              jacobi, gauss-seidel (default) or adaptive\n"
+         "  --start-time T, --stop-time T   (default startTime, else 0; stopTime, else start + 1)\n"
+         "  --step H                   communication step, adaptive: the first (default: the system's\n"
+         "                             annotation, else (stop-start)/500)\n"
+         "  --tolerance RTOL           coupling error (adaptive) and algebraic loops (default 1e-4)\n"
+         "  --min-step H, --max-step H adaptive bounds (default 1e-6 and 1/10 of the time span)\n"
+         "  --solve-loops              solve algebraic loops per step by fixed-point iteration\n"
+         "  --max-loop-iterations N    per loop and step (default 100)\n"
+         "  --threads N                threads for the jacobi and adaptive steps (default 1)\n"
+         "  --parameter C.NAME VALUE   start value of variable NAME of component C (repeatable)\n"
+         "  --output-variable C.NAME   variable to record (repeatable; default: every connection)\n"
+         "  --output-file CSV          results (default: standard output)\n"
+         "  --step-log FILE            adaptive: write the accepted steps\n"
+         "  --step-sequence FILE       replay the accepted steps of a step log, no error control\n"
+         "  --stats                    statistics on stderr (also when stderr is a terminal)\n"
+         "  --logging-on               instantiate with loggingOn\n"
          "\n"
          "check options:\n"
          "  --schema DIR               also validate against DIR/fmi2ModelDescription.xsd\n"
@@ -116,6 +132,15 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
         }
       }
       return runSimulate(parseSimulateArguments(rest), out, err);
+    }
+    if (command == "cosim") {
+      for (const auto& a : rest) {
+        if (a == "--help" || a == "-h") {
+          printUsage(out);
+          return kExitOk;
+        }
+      }
+      return runCosim(parseCosimArguments(rest), out, err);
     }
     if (command == "check") {
       for (const auto& a : rest) {

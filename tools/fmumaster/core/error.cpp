@@ -1,5 +1,7 @@
 #include "core/error.hpp"
 
+#include <charconv>
+
 namespace fmumaster {
 
 const char* statusName(const fmi2Status status) noexcept {
@@ -27,5 +29,21 @@ FmuError::FmuError(std::string function, const fmi2Status status, std::string la
       function_(std::move(function)),
       status_(status),
       lastLogMessage_(std::move(lastLogMessage)) {}
+
+namespace {
+std::string timeText(const double t) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, t);
+  return std::string(buffer, result.ptr);
+}
+}  // namespace
+
+ComponentError::ComponentError(std::string component, const std::string& fmuFile, const FmuError& cause,
+                               const double time)
+    : Error("component \"" + component + "\" (" + fmuFile + ") at t = " + timeText(time) + ": " + cause.what()),
+      component_(std::move(component)),
+      function_(cause.function()),
+      status_(cause.status()),
+      lastLogMessage_(cause.lastLogMessage()) {}
 
 }  // namespace fmumaster

@@ -31,4 +31,22 @@ class FmuError : public Error {
   std::string lastLogMessage_;
 };
 
+// A failed FMI call of one component of a co-simulated system: the FmuError's function,
+// status and last log message, with the component's name and the simulation time.
+class ComponentError : public Error {
+ public:
+  ComponentError(std::string component, const std::string& fmuFile, const FmuError& cause, double time);
+
+  const std::string& component() const noexcept { return component_; }
+  const std::string& function() const noexcept { return function_; }
+  fmi2Status status() const noexcept { return status_; }
+  const std::string& lastLogMessage() const noexcept { return lastLogMessage_; }
+
+ private:
+  std::string component_;
+  std::string function_;
+  fmi2Status status_;
+  std::string lastLogMessage_;
+};
+
 }  // namespace fmumaster

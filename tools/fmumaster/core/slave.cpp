@@ -70,6 +70,13 @@ std::string strings(const std::vector<std::string>& values) {
 
 const char* boolName(const bool value) { return value ? "fmi2True" : "fmi2False"; }
 
+// A function of an undeclared capability may be missing (Fmi2Library records it): refuse the
+// call instead of jumping through a null pointer.
+template <typename F>
+void requireFunction(const char* function, F* pointer) {
+  if (pointer == nullptr) throw Error(std::string("the FMU does not export ") + function);
+}
+
 void requireSameSize(const char* function, const std::size_t a, const std::size_t b) {
   if (a != b) throw Error(std::string(function) + ": value references and values differ in count");
 }
@@ -217,6 +224,44 @@ void Slave::setString(std::span<const fmi2ValueReference> vr, const std::vector<
   for (const auto& v : values) raw.push_back(v.c_str());
   check("fmi2SetString", library_.api().setString(component_, vr.data(), vr.size(), raw.data()),
         [&] { return list(vr) + ", " + std::to_string(vr.size()) + ", " + strings(values); });
+}
+
+void Slave::getFMUstate(fmi2FMUstate& state) {
+  if (state != nullptr) throw Error("fmi2GetFMUstate: the state to fill must be a new one (null)");
+  requireFunction("fmi2GetFMUstate", library_.api().getFMUstate);
+  check("fmi2GetFMUstate", library_.api().getFMUstate(component_, &state), [] { return std::string("&state"); });
+}
+
+void Slave::setFMUstate(fmi2FMUstate state) {
+  requireFunction("fmi2SetFMUstate", library_.api().setFMUstate);
+  check("fmi2SetFMUstate", library_.api().setFMUstate(component_, state), [] { return std::string("state"); });
+}
+
+void Slave::freeFMUstate(fmi2FMUstate& state) noexcept {
+  // Called from destructors: a failure to free cannot be reported, and after fmi2Fatal no
+  // call is allowed at all.
+  if (state == nullptr || fatal_ || library_.api().freeFMUstate == nullptr) return;
+  const fmi2Status status = library_.api().freeFMUstate(component_, &state);
+  if (options_.callSink) options_.callSink(std::string("fmi2FreeFMUstate(&state) -> ") + statusName(status));
+  state = nullptr;
+}
+
+void Slave::setRealInputDerivatives(std::span<const fmi2ValueReference> vr, std::span<const fmi2Real> values) {
+  requireSameSize("fmi2SetRealInputDerivatives", vr.size(), values.size());
+  requireFunction("fmi2SetRealInputDerivatives", library_.api().setRealInputDerivatives);
+  const std::vector<fmi2Integer> order(vr.size(), 1);
+  check("fmi2SetRealInputDerivatives",
+        library_.api().setRealInputDerivatives(component_, vr.data(), vr.size(), order.data(), values.data()),
+        [&] { return list(vr) + ", " + std::to_string(vr.size()) + ", order 1, " + list(values); });
+}
+
+void Slave::getRealOutputDerivatives(std::span<const fmi2ValueReference> vr, std::span<fmi2Real> values) {
+  requireSameSize("fmi2GetRealOutputDerivatives", vr.size(), values.size());
+  requireFunction("fmi2GetRealOutputDerivatives", library_.api().getRealOutputDerivatives);
+  const std::vector<fmi2Integer> order(vr.size(), 1);
+  check("fmi2GetRealOutputDerivatives",
+        library_.api().getRealOutputDerivatives(component_, vr.data(), vr.size(), order.data(), values.data()),
+        [&] { return list(vr) + ", " + std::to_string(vr.size()) + ", order 1, " + list(std::span<const fmi2Real>(values)); });
 }
 
 }  // namespace fmumaster

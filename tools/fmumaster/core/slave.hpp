@@ -70,6 +70,17 @@ class Slave {
   void setBoolean(std::span<const fmi2ValueReference> vr, std::span<const fmi2Boolean> values);
   void setString(std::span<const fmi2ValueReference> vr, const std::vector<std::string>& values);
 
+  // FMU state (canGetAndSetFMUstate): a master that rolls back takes a state and restores it.
+  // getFMUstate allocates a new state (the pointer given must be null); free it with
+  // freeFMUstate, which sets it back to null and does nothing after fmi2Fatal.
+  void getFMUstate(fmi2FMUstate& state);
+  void setFMUstate(fmi2FMUstate state);
+  void freeFMUstate(fmi2FMUstate& state) noexcept;
+  // First derivatives (order 1) of continuous Real inputs for the next step
+  // (canInterpolateInputs) and of outputs at the current time (maxOutputDerivativeOrder >= 1).
+  void setRealInputDerivatives(std::span<const fmi2ValueReference> vr, std::span<const fmi2Real> firstDerivatives);
+  void getRealOutputDerivatives(std::span<const fmi2ValueReference> vr, std::span<fmi2Real> firstDerivatives);
+
   // Receives the FMU's log messages; public only because the C callback needs it.
   struct LogState {
     LogSink sink;
