@@ -57,3 +57,15 @@ add_test(NAME fmumaster.simulate.ExternalGearPump
 fmumaster_fmu_fixture(ExternalGearPump)
 set_tests_properties(fmumaster.simulate.ExternalGearPump PROPERTIES
   TIMEOUT 600 FIXTURES_REQUIRED fmu_ExternalGearPump)
+
+# fmumaster cosim: SSP systems of FirstOrderTest copies (and the fixture FMU above); every
+# SystemStructure.ssd and .ssv the tests write is validated against the SSP 1.0 schemas in
+# ${GP_SHARED_DIR}/ssp-schema when they are there (SspSchema.Available says when not).
+add_executable(fmumaster_cosim_tests cosim_ssp_test.cpp cosim_numerics_test.cpp)
+target_link_libraries(fmumaster_cosim_tests PRIVATE fmumaster_cli GTest::gtest_main ZLIB::ZLIB)
+target_compile_definitions(fmumaster_cosim_tests PRIVATE
+  FIRST_ORDER_TEST_FMU="${GP_FMU_OUTPUT_DIR}/FirstOrderTest.fmu"
+  MASTER_TEST_FMU_BINARY="$<TARGET_FILE:master_test_fmu>"
+  SSP_SCHEMA_DIR="${GP_SHARED_DIR}/ssp-schema")
+add_dependencies(fmumaster_cosim_tests FirstOrderTest_fmu master_test_fmu)
+gtest_discover_tests(fmumaster_cosim_tests TEST_PREFIX "master.cosim." DISCOVERY_TIMEOUT 30)

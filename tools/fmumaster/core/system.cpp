@@ -93,7 +93,7 @@ void System::addStartValue(const Port& port, const SspParameter* parameter, cons
   if (const std::string why = whyNotSettable(v); !why.empty()) throw Error(what + " cannot be set before initialization: " + why);
   if (parameter != nullptr) {
     if (!parameterFits(parameter->type, v.type)) {
-      throw Error(what + " is a " + toString(v.type) + " variable, the parameter gives a " + toString(parameter->type) +
+      throw Error(what + " is of type " + toString(v.type) + ", the parameter gives a " + toString(parameter->type) +
                   " value");
     }
     if (!parameter->unit.empty() && !v.unit.empty() && parameter->unit != v.unit) {
@@ -169,7 +169,10 @@ Port System::findPort(const std::string& qualifiedName) const {
   }
   const std::string variable = qualifiedName.substr(best->name().size() + 1);
   const ScalarVariable* v = best->description().findVariable(variable);
-  if (v == nullptr) throw Error("component \"" + best->name() + "\" has no variable \"" + variable + "\"");
+  if (v == nullptr) {
+    throw Error("\"" + qualifiedName + "\" names no variable: component \"" + best->name() + "\" has no variable \"" +
+                variable + "\"");
+  }
   return {bestIndex, v};
 }
 
