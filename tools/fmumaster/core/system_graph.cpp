@@ -158,20 +158,20 @@ std::vector<std::size_t> gaussSeidelOrder(const System& system, const Graph& g, 
   std::vector<bool> placed(unitCount, false);
   std::vector<std::size_t> order;
   while (order.size() < unitCount) {
-    std::size_t best = SIZE_MAX;
-    std::pair<std::size_t, std::size_t> bestScore{SIZE_MAX, SIZE_MAX};  // (feedthrough inputs, other inputs) unplaced
+    // 0: every source placed; else 1 + the number of open feedthrough inputs.
+    std::size_t best = SIZE_MAX, bestKey = SIZE_MAX;
     for (std::size_t u = 0; u < unitCount; ++u) {
       if (placed[u]) continue;
-      std::pair<std::size_t, std::size_t> score{0, 0};
+      std::size_t open = 0, openFeedthrough = 0;
       for (const auto& [from, feedthrough] : incoming[u]) {
-        if (!placed[from]) ++(feedthrough ? score.first : score.second);
+        if (placed[from]) continue;
+        ++open;
+        if (feedthrough) ++openFeedthrough;
       }
-      // Ready units first, then the fewest feedthrough inputs still open.
-      const auto key = score.first + score.second == 0 ? std::pair<std::size_t, std::size_t>{0, 0}
-                                                       : std::pair<std::size_t, std::size_t>{1 + score.first, 0};
-      if (best == SIZE_MAX || key < bestScore) {
+      const std::size_t key = open == 0 ? 0 : 1 + openFeedthrough;
+      if (key < bestKey) {
         best = u;
-        bestScore = key;
+        bestKey = key;
       }
     }
     placed[best] = true;
