@@ -245,16 +245,17 @@ TEST_F(CosimSsp, DifferentUnitsAreRefusedUnlessConversionIsSuppressed) {
                 {"units.ssd:", "connection I.y -> A.u joins m to 1: unit conversion is not supported"});
 }
 
+// Not SSDs (the reader goes by content, not by name): the .ssd files the tests write are valid.
 TEST_F(CosimSsp, WrongRootsAndVersionsAreRefused) {
-  std::ofstream(dir_ / "fmi.ssd") << "<fmiModelDescription fmiVersion=\"2.0\"/>";
-  expectRefused(dir_ / "fmi.ssd", {"the root element is fmiModelDescription, not ssd:SystemStructureDescription"});
+  std::ofstream(dir_ / "fmi.xml") << "<fmiModelDescription fmiVersion=\"2.0\"/>";
+  expectRefused(dir_ / "fmi.xml", {"the root element is fmiModelDescription, not ssd:SystemStructureDescription"});
   std::string v2 = ssdDocument(lagComponent("A"), "");
   v2.replace(v2.find(" version=\"1.0\" name"), 14, " version=\"2.0\"");
-  std::ofstream(dir_ / "v2.ssd") << v2;
-  expectRefused(dir_ / "v2.ssd", {"SSP version \"2.0\" is not supported"});
-  std::ofstream(dir_ / "broken.ssd") << "<ssd:SystemStructureDescription";
-  expectRefused(dir_ / "broken.ssd", {"broken.ssd:", "invalid XML"});
-  expectRefused(dir_ / "missing.ssd", {"missing.ssd: no such file"});
+  std::ofstream(dir_ / "v2.xml") << v2;
+  expectRefused(dir_ / "v2.xml", {"SSP version \"2.0\" is not supported"});
+  std::ofstream(dir_ / "broken.xml") << "<ssd:SystemStructureDescription";
+  expectRefused(dir_ / "broken.xml", {"broken.xml:", "invalid XML"});
+  expectRefused(dir_ / "missing.xml", {"missing.xml: no such file"});
 }
 
 TEST_F(CosimSsp, AdaptiveNeedsFmuStatesOfEveryComponent) {

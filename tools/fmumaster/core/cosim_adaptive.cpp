@@ -162,7 +162,7 @@ void runAdaptive(Coupling& coupling, const CosimSettings& settings, const std::v
     double error = 0.0;
     bool last = false;
     for (;;) {
-      last = replay != nullptr ? index + 1 == replay->size() : settings.stopTime - t <= 1.01 * h;
+      last = replay != nullptr ? index + 1 == replay->size() : settings.stopTime - t <= std::min(1.01 * h, maxStep);
       if (last && replay == nullptr) h = settings.stopTime - t;
       setInputDerivatives(coupling, roles, slopes);
       if (!coupling.stepJacobi(t, h)) {
