@@ -5,10 +5,14 @@ add_subdirectory(runtime)
 
 add_library(gp_circuit_components STATIC
   components/two_port_flow.cpp
-  components/orifice.cpp)
+  components/orifice.cpp
+  components/hydraulic_volume.cpp
+  components/pressure_source.cpp
+  components/check_valve.cpp
+  components/relief_valve.cpp)
 target_link_libraries(gp_circuit_components PUBLIC gp_circuit_runtime)
 set_target_properties(gp_circuit_components PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
-foreach(id Orifice)
+foreach(id Orifice HydraulicVolume PressureSource CheckValve ReliefValve)
   gp_add_fmu(MODEL_IDENTIFIER ${id} SOURCES fmus/${id}.cpp LINK gp_circuit_components)
 endforeach()

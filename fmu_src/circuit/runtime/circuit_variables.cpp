@@ -60,6 +60,27 @@ std::vector<md::Variable> twoPortOutputs() {
   };
 }
 
+std::vector<md::Variable> nodePortInputs() {
+  std::vector<md::Variable> v;
+  for (int i = 1; i <= kNodePorts; ++i)
+    v.push_back(models::realInput("inflow[" + std::to_string(i) + "].m_flow", 0.0, "kg/s", "", {},
+                                  "Mass flow rate into the node at inflow port " + std::to_string(i)));
+  for (int i = 1; i <= kNodePorts; ++i)
+    v.push_back(temperatureInput("inflow[" + std::to_string(i) + "].T",
+                                 "Temperature of the fluid entering at inflow port " + std::to_string(i)));
+  for (int i = 1; i <= kNodePorts; ++i)
+    v.push_back(models::realInput("outflow[" + std::to_string(i) + "].m_flow", 0.0, "kg/s", "", {},
+                                  "Mass flow rate out of the node at outflow port " + std::to_string(i) +
+                                      " (leaves at the node's temperature)"));
+  return v;
+}
+
+std::vector<std::string> nodePortInputNames() {
+  std::vector<std::string> names;
+  for (const md::Variable& v : nodePortInputs()) names.push_back(v.name);
+  return names;
+}
+
 md::ModelInfo componentInfo(std::string identifier, std::string description) {
   md::ModelInfo info;
   info.modelName = identifier;

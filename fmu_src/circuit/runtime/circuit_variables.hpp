@@ -34,6 +34,14 @@ std::vector<std::string> twoPortInputNames();
 // m_flow (inlet to outlet) and V_flow (at the upstream density), direct feedthrough of the four inputs.
 std::vector<md::Variable> twoPortOutputs();
 
+// The ports of a capacitive node (HydraulicVolume, PressureSource): inflow[1..4].m_flow
+// (positive into the node), inflow[1..4].T (of what enters there), outflow[1..4].m_flow
+// (positive out of the node, leaving at its temperature), in this order; unconnected they
+// keep their start values 0 kg/s and 323.15 K.
+inline constexpr int kNodePorts = 4;
+std::vector<md::Variable> nodePortInputs();
+std::vector<std::string> nodePortInputNames();
+
 // Model name, identifier, description and the co-simulation capabilities every component
 // FMU declares (ComponentModel implements them all).
 md::ModelInfo componentInfo(std::string identifier, std::string description);
