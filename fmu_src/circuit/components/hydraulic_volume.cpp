@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
+#include <string>
 
 #include "circuit/runtime/circuit_variables.hpp"
 #include "fluid/volume_balance.hpp"
@@ -22,7 +24,44 @@ HydraulicVolumeComponent::HydraulicVolumeComponent(const ParameterReader& p)
       startPressure_(p.real("p_start")),
       startTemperature_(p.real("T_start")),
       conductance_(p.real("heatTransfer.conductance")),
-      ambientTemperature_(p.real("ambient.T")) {}
+      ambientTemperature_(p.real("ambient.T")) {
+  startMass_ = massOf(startPressure_, startTemperature_);
+  startModulus_ = effectiveBulkModulus(fluid_.at(startPressure_, startTemperature_));
+}
+
+double HydraulicVolumeComponent::massOf(double pressure, double temperature) const {
+  return fluid_.at(pressure, temperature).density * volume(pressure);
+}
+
+// Newton on g(p) = ln(rho(p, T) V(p)) - ln m, g' = 1/K_eff exactly (FluidState::bulkModulus
+// is rho / (d rho/dp)), from the guess of the start's modulus (no lower than the cavitation
+// floor). g rises with p, so the sides of the root seen so far bracket it and a step leaving
+// the bracket is replaced by bisection. Near vacuum the entrained air makes rho ~ p^(1/n),
+// where a Newton step in p from above overshoots below zero: a step is cut to a tenth of p.
+// The guess depends on (m, T) and the parameters only: the right-hand side is a function of
+// the state (no history), as a restored FMU state needs.
+double HydraulicVolumeComponent::pressureOf(double mass, double temperature) const {
+  if (!(mass > 0.0) || !std::isfinite(temperature))
+    throw fmi2::ModelError("HydraulicVolume: no pressure for the fluid mass " + std::to_string(mass) +
+                           " kg at " + std::to_string(temperature) + " K");
+  const double target = std::log(mass);
+  const double floor = fluid_.parameters().minimumPressure;
+  double p = std::max(startPressure_ + startModulus_ * std::log(mass / startMass_), floor);
+  double below = -std::numeric_limits<double>::infinity(), above = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 200; ++i) {
+    const fluid::FluidState s = fluid_.at(p, temperature);
+    const double g = std::log(s.density * volume(p)) - target;
+    if (g == 0.0) return p;
+    (g < 0.0 ? below : above) = p;
+    double next = p - g * effectiveBulkModulus(s);
+    if (p > floor && next < 0.1 * p) next = 0.1 * p;
+    if (!(next > below && next < above) && std::isfinite(below) && std::isfinite(above)) next = 0.5 * (below + above);
+    if (std::abs(next - p) <= 1e-14 * std::abs(p) + 1e-10) return next;
+    p = next;
+  }
+  throw fmi2::ModelError("HydraulicVolume: the pressure of the fluid mass " + std::to_string(mass) + " kg at " +
+                         std::to_string(temperature) + " K did not converge (cavitation without entrained air?)");
+}
 
 double HydraulicVolumeComponent::volume(double pressure) const {
   return referenceVolume_ * std::exp((pressure - fluid_.parameters().referencePressure) / wallBulkModulus_);
@@ -58,23 +97,31 @@ VolumeRates HydraulicVolumeComponent::balance(double p, double T, Values u) cons
 }
 
 void HydraulicVolumeComponent::initialState(Values, Out x0) const {
-  x0[0] = startPressure_;
-  if (thermal_) x0[1] = startTemperature_;
+  if (thermal_) x0[0] = startTemperature_;
+  x0[thermal_ ? 1 : 0] = startMass_;
+}
+
+void HydraulicVolumeComponent::inputIntegralRates(Values u, Out rates) const {
+  double net = 0.0;
+  for (int i = 0; i < kNodePorts; ++i) net += u[kInflow + i] - u[kOutflow + i];
+  rates[0] = net;
 }
 
 void HydraulicVolumeComponent::rates(double, Values x, Values u, Out xdot) const {
-  const VolumeRates r = balance(x[0], temperatureOf(x), u);
-  xdot[0] = r.pressure;
-  if (thermal_) xdot[1] = r.temperature;
+  if (thermal_) {
+    const double T = x[0];
+    xdot[0] = balance(pressureOf(x[1], T), T, u).temperature;
+  }
+  inputIntegralRates(u, xdot.subspan(thermal_ ? 1 : 0));
 }
 
 void HydraulicVolumeComponent::outputs(double, Values x, Values, Values, Out y) const {
-  const double p = x[0], T = temperatureOf(x);
-  const double V = volume(p);
+  const double T = temperatureOf(x), m = massOf(x);
+  const double p = pressureOf(m, T);
   y[0] = p;
   y[1] = T;
-  y[2] = fluid_.at(p, T).density * V;
-  y[3] = V;
+  y[2] = m;
+  y[3] = volume(p);
 }
 
 void HydraulicVolumeComponent::calculatedParameters(Out values) const {
@@ -83,10 +130,10 @@ void HydraulicVolumeComponent::calculatedParameters(Out values) const {
 
 solvers::IntegratorOptions HydraulicVolumeComponent::integratorOptions() const {
   solvers::IntegratorOptions o;
-  // Tight: the volume is cheap, and its mass balance is what the circuit's balances rest on.
+  // The temperature alone (the mass is exact); tight, the volume is cheap. An error dT moves
+  // the pressure by K_eff alpha dT (1e-9 K: 1 Pa).
   o.relativeTolerance = 1e-9;
-  o.absoluteTolerances = {1e-3};  // Pa
-  if (thermal_) o.absoluteTolerances.push_back(1e-9);  // K
+  o.absoluteTolerances = {1e-9};  // K
   return o;
 }
 

@@ -11,18 +11,18 @@ namespace {
 constexpr std::size_t kPressure = 0, kTemperature = 1, kInflow = 2, kOutflow = 2 + 2 * kNodePorts;
 }  // namespace
 
-void PressureSourceComponent::quadratureRates(double, Values, Values u, Out qdot) const {
+void PressureSourceComponent::inputIntegralRates(Values u, Out rates) const {
   double net = 0.0;
   for (int i = 0; i < kNodePorts; ++i) net += u[kInflow + i] - u[kOutflow + i];
-  qdot[0] = net;
+  rates[0] = net;
 }
 
-void PressureSourceComponent::outputs(double, Values, Values q, Values u, Out y) const {
+void PressureSourceComponent::outputs(double, Values x, Values, Values u, Out y) const {
   y[0] = u[kPressure];
   y[1] = u[kTemperature];
   y[2] = u[kPressure];  // c: the wave arriving from an ideal pressure node is its pressure
   y[3] = 0.0;           // Zc
-  y[4] = q[0];
+  y[4] = x[0];
 }
 
 ComponentType pressureSourceType() {

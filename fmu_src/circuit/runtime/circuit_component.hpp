@@ -2,8 +2,16 @@
 // FMI: ComponentModel (component_model.hpp) binds it to a variable table and integrates it.
 //
 //   x' = f(t, x, u)      stateCount() states (0: a static component)
-//   q' = g(t, x, u)      quadratureCount() quadratures (integrals such as a net mass inflow)
+//   q' = g(t, x, u)      quadratureCount() quadratures (integrals of the state, e.g. a
+//                        valve's passed mass), integrated by CVODES beside the states
 //   y  = h(t, x, q, u)   the Real outputs
+//
+// The last inputIntegralCount() states are input integrals: their rates depend on the
+// inputs only, x_k' = g_k(u) (e.g. a node's mass, the integral of its net inflow). They are
+// not integrated by CVODES but exactly, by 3-point Gauss-Legendre over the ramped inputs
+// (exact for rates polynomial of degree <= 5 in time, so for any rate linear in the inputs),
+// also inside the right-hand side, where they are seen at the time of the evaluation. A
+// component of input integrals only needs no integrator at all.
 //
 // u are the Real inputs and y the Real outputs, each in the order ComponentType lists them;
 // the component is built once per parameter set (its constructor reads and validates the
@@ -32,6 +40,10 @@ class CircuitComponent {
 
   virtual std::size_t stateCount() const = 0;
   virtual std::size_t quadratureCount() const { return 0; }
+  // The last inputIntegralCount() of the states are input integrals (see above); rates()
+  // writes their rates as well (the output derivatives use them), inputIntegralRates() alone.
+  virtual std::size_t inputIntegralCount() const { return 0; }
+  virtual void inputIntegralRates(Values /*u*/, Out /*rates*/) const {}
   // x at the start for the inputs there (a static equilibrium, a start value parameter).
   virtual void initialState(Values /*u*/, Out /*x0*/) const {}
   virtual void rates(double /*t*/, Values /*x*/, Values /*u*/, Out /*xdot*/) const {}

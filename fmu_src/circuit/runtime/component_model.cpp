@@ -71,8 +71,18 @@ solvers::IntegratorStatistics ComponentModel::statistics() const {
 std::unique_ptr<CircuitComponent> ComponentModel::build(const ValueStore& values) const {
   const ParameterReader parameters(type_.info, values);
   std::unique_ptr<CircuitComponent> c = type_.build(parameters);
-  if (c->stateCount() > 0 && c->integratorOptions().absoluteTolerances.size() > c->stateCount())
-    throw std::logic_error(type_.info.modelIdentifier + ": more absolute tolerances than states");
+  const std::string& id = type_.info.modelIdentifier;
+  if (c->inputIntegralCount() > c->stateCount())
+    throw std::logic_error(id + ": more input integrals than states");
+  const std::size_t ode = c->stateCount() - c->inputIntegralCount();
+  if (ode == 0 && c->quadratureCount() > 0)
+    throw std::logic_error(id + ": quadratures without ODE states (make them input integrals)");
+  if (ode > 0) {
+    const std::size_t tolerances = c->integratorOptions().absoluteTolerances.size();
+    if (tolerances != 0 && tolerances != ode)
+      throw std::logic_error(id + ": " + std::to_string(tolerances) + " absolute tolerances for " +
+                             std::to_string(ode) + " ODE states");
+  }
   return c;
 }
 
@@ -81,21 +91,51 @@ void ComponentModel::adopt(std::unique_ptr<CircuitComponent> component) {
   integrator_.reset();
   component_ = std::move(component);
   const std::size_t n = component_->stateCount();
-  if (n == 0) return;
-  solvers::RightHandSide rhs = [this](double t, std::span<const double> x, std::span<double> xdot,
+  odeCount_ = n - component_->inputIntegralCount();
+  scratchState_.assign(n, 0.0);
+  scratchRates_.assign(n, 0.0);
+  if (odeCount_ == 0) return;
+  solvers::RightHandSide rhs = [this](double t, std::span<const double> y, std::span<double> ydot,
                                       std::span<double> qdot) {
     rampedInputs(t, scratchInputs_);
-    if (!xdot.empty()) component_->rates(t, x, scratchInputs_, xdot);
-    if (!qdot.empty()) component_->quadratureRates(t, x, scratchInputs_, qdot);
+    fullState(t, y, scratchState_);
+    if (!ydot.empty()) {
+      component_->rates(t, scratchState_, scratchInputs_, scratchRates_);
+      std::copy_n(scratchRates_.begin(), odeCount_, ydot.begin());
+    }
+    if (!qdot.empty()) component_->quadratureRates(t, scratchState_, scratchInputs_, qdot);
   };
   solvers::JacobianFunction jacobian;
   if (component_->hasJacobian())
-    jacobian = [this](double t, std::span<const double> x, solvers::JacobianView J) {
+    jacobian = [this](double t, std::span<const double> y, solvers::JacobianView J) {
       rampedInputs(t, scratchInputs_);
-      component_->jacobian(t, x, scratchInputs_, J);
+      fullState(t, y, scratchState_);
+      component_->jacobian(t, scratchState_, scratchInputs_, J);
     };
-  integrator_ = std::make_unique<solvers::StiffIntegrator>(n, component_->quadratureCount(), std::move(rhs),
+  integrator_ = std::make_unique<solvers::StiffIntegrator>(odeCount_, component_->quadratureCount(), std::move(rhs),
                                                            component_->integratorOptions(), std::move(jacobian));
+}
+
+// The ODE states y at time t within the step under way, followed by the input integrals at t:
+// their values at the step's start plus the integral of their rates over the ramp to t,
+// 3-point Gauss-Legendre (Abramowitz & Stegun 25.4.29: nodes (1 -+ sqrt(3/5))/2 and 1/2 of
+// the interval, weights 5/18, 8/18, 5/18), exact for rates of degree <= 5 in time.
+void ComponentModel::fullState(double t, std::span<const double> y, std::span<double> full) const {
+  std::copy(y.begin(), y.end(), full.begin());
+  const std::size_t n = x_.size(), k = n - odeCount_;
+  if (k == 0) return;
+  static constexpr double kNode = 0.38729833462074170;  // sqrt(3/5) / 2
+  static constexpr double kNodes[3] = {0.5 - kNode, 0.5, 0.5 + kNode};
+  static constexpr double kWeights[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
+  const double h = t - rampTime_;
+  std::vector<double> u(rampStart_.size()), rate(k), sum(k, 0.0);
+  for (int j = 0; j < 3; ++j) {
+    const double s = kNodes[j] * h;
+    for (std::size_t i = 0; i < u.size(); ++i) u[i] = rampStart_[i] + rampRate_[i] * s;
+    component_->inputIntegralRates(u, rate);
+    for (std::size_t m = 0; m < k; ++m) sum[m] += kWeights[j] * rate[m];
+  }
+  for (std::size_t m = 0; m < k; ++m) full[odeCount_ + m] = x_[odeCount_ + m] + h * sum[m];
 }
 
 void ComponentModel::rampedInputs(double t, std::span<double> u) const {
@@ -155,7 +195,7 @@ void ComponentModel::exitInitialization(ValueStore& values, double startTime) {
     if (!std::isfinite(x_[k]))
       throw ModelError(type_.info.modelIdentifier + ": the initial state " + std::to_string(k) +
                        " is not finite for these parameters and inputs");
-  if (integrator_) integrator_->restart(time_, x_, q_);
+  if (integrator_) integrator_->restart(time_, odeState(), q_);
   writeCalculatedParameters(values, *component_);
   writeOutputs(values, x_, q_, lastInputs_);
 }
@@ -165,53 +205,35 @@ void ComponentModel::updateOutputs(ValueStore& values) {
   writeOutputs(values, x_, q_, readInputs(values));
 }
 
-// The quadratures of a static component: 3-point Gauss-Legendre on [t, t + h] (Abramowitz &
-// Stegun 25.4.29), nodes at h (1 -+ sqrt(3/5)) / 2 and h / 2, weights 5/18, 8/18, 5/18.
-void ComponentModel::integrateStaticQuadratures(std::span<const double> u, std::span<const double> du, double t,
-                                                double h) {
-  const std::size_t nq = q_.size();
-  if (nq == 0) return;
-  static constexpr double kNode = 0.38729833462074170;  // sqrt(3/5) / 2
-  const double nodes[3] = {0.5 - kNode, 0.5, 0.5 + kNode};
-  const double weights[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
-  std::vector<double> ui(u.size()), rate(nq), sum(nq, 0.0);
-  for (int k = 0; k < 3; ++k) {
-    const double s = nodes[k] * h;
-    for (std::size_t i = 0; i < u.size(); ++i) ui[i] = u[i] + du[i] * s;
-    component_->quadratureRates(t + s, {}, ui, rate);
-    for (std::size_t j = 0; j < nq; ++j) sum[j] += weights[k] * rate[j];
-  }
-  for (std::size_t j = 0; j < nq; ++j) q_[j] += h * sum[j];
-}
-
 void ComponentModel::doStep(ValueStore& values, const fmi2::InputDerivatives& derivatives, double currentTime,
                             double stepSize) {
   if (!component_) throw ModelError(type_.info.modelIdentifier + " is not initialized");
   const std::vector<double> u = readInputs(values);
   const std::vector<double> du = readRates(derivatives);
   const double end = currentTime + stepSize;
+  rampStart_ = u;
+  rampRate_ = du;
+  rampTime_ = currentTime;
   if (integrator_) {
     // Held inputs that changed jump, ramped ones have a kink at every step boundary: both
     // are discontinuities of the right-hand side, where CVODES' history is no use.
     const bool restart = u != lastInputs_ || anyNonzero(du) || anyNonzero(lastRates_);
-    rampStart_ = u;
-    rampRate_ = du;
-    rampTime_ = currentTime;
-    if (restart) integrator_->restart(currentTime, x_, q_);
+    if (restart) integrator_->restart(currentTime, odeState(), q_);
     try {
       integrator_->advanceTo(end);
     } catch (const solvers::IntegrationFailure& e) {
-      integrator_->restart(time_, x_, q_);  // back to the state before the step
+      integrator_->restart(time_, odeState(), q_);  // back to the state before the step
       throw fmi2::StepDiscarded("the integrator could not complete the step from t = " +
                                 md::formatReal(currentTime) + " s by " + md::formatReal(stepSize) +
                                 " s (state before the step kept): " + e.what());
     }
-    const std::span<const double> x = integrator_->state(), q = integrator_->quadratures();
-    x_.assign(x.begin(), x.end());
+    const std::span<const double> q = integrator_->quadratures();
     q_.assign(q.begin(), q.end());
-  } else {
-    integrateStaticQuadratures(u, du, currentTime, stepSize);
   }
+  // The input integrals at the end (from x_ at the start), then the ODE states.
+  std::vector<double> next(x_.size());
+  fullState(end, integrator_ ? integrator_->state() : std::span<const double>(), next);
+  x_ = std::move(next);
   time_ = end;
   lastInputs_ = u;
   lastRates_ = du;
@@ -262,7 +284,7 @@ void ComponentModel::saveState(fmi2::StateWriter& out) {
   out.f64s(lastRates_);
   // CVODES' history cannot be written: drop it here, so that this instance continues exactly
   // as one restored from the state will.
-  if (integrator_) integrator_->restart(time_, x_, q_);
+  if (integrator_) integrator_->restart(time_, odeState(), q_);
 }
 
 void ComponentModel::loadState(fmi2::StateReader& in, const ValueStore& values, double) {
@@ -291,7 +313,7 @@ void ComponentModel::loadState(fmi2::StateReader& in, const ValueStore& values, 
   q_ = std::move(q);
   lastInputs_ = std::move(lastInputs);
   lastRates_ = std::move(lastRates);
-  if (integrator_) integrator_->restart(time_, x_, q_);
+  if (integrator_) integrator_->restart(time_, odeState(), q_);
 }
 
 }  // namespace gp::circuit

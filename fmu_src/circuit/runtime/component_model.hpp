@@ -3,9 +3,10 @@
 // - doStep integrates x' = f(t, x, u(t)) with CVODES (solvers::StiffIntegrator), the inputs
 //   ramped over the step with their derivatives, u(t) = u(t_c) + du (t - t_c); CVODES is
 //   restarted at a step whose inputs jumped or ramp (their kinks and jumps are
-//   discontinuities of f) and keeps its history otherwise. The quadratures of a static
-//   component (0 states) are integrated by 3-point Gauss-Legendre over the step: exact for
-//   integrands polynomial of degree 5 in time, so for any rate linear in the ramped inputs.
+//   discontinuities of f) and keeps its history otherwise. Input integrals (states whose
+//   rates depend on the inputs only, circuit_component.hpp) are integrated exactly by 3-point
+//   Gauss-Legendre over the ramp, inside the right-hand side too; a component of input
+//   integrals only (or none, a static one) runs without CVODES.
 // - outputDerivatives: a central difference of the outputs along the trajectory, the state
 //   and the quadratures extrapolated along their rates and the inputs along their ramps,
 //   over +-eps with eps so small that no state or input moves by more than 1e-7 of itself
@@ -57,8 +58,9 @@ class ComponentModel final : public fmi2::Model {
   void writeOutputs(fmi2::ValueStore& values, std::span<const double> x, std::span<const double> q,
                     std::span<const double> u) const;
   void writeCalculatedParameters(fmi2::ValueStore& values, const CircuitComponent& component) const;
-  void integrateStaticQuadratures(std::span<const double> u, std::span<const double> du, double t, double h);
   void rampedInputs(double t, std::span<double> u) const;
+  void fullState(double t, std::span<const double> y, std::span<double> full) const;
+  std::span<const double> odeState() const { return std::span<const double>(x_).first(odeCount_); }
 
   fmi2::ModelContext context_;
   ComponentType type_;
@@ -72,7 +74,8 @@ class ComponentModel final : public fmi2::Model {
   // The ramp of the step under way, read by the right-hand side.
   std::vector<double> rampStart_, rampRate_;
   double rampTime_ = 0.0;
-  mutable std::vector<double> scratchInputs_;
+  std::size_t odeCount_ = 0;  // states integrated by CVODES: the first odeCount_ of x_
+  mutable std::vector<double> scratchInputs_, scratchState_, scratchRates_;
 };
 
 }  // namespace gp::circuit
