@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "circuit/runtime/component_model.hpp"
+#include "fluid/fluid_properties.hpp"
 
 namespace gp::circuit::test {
 

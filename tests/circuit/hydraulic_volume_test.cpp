@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "circuit/components/hydraulic_volume.hpp"
 #include "component_harness.hpp"
@@ -71,6 +72,7 @@ TEST(HydraulicVolume, ConstantInflowFollowsTheClosedFormWithTheWallsCompliance) 
     worst = std::max(worst, std::abs(h.get("p") - p) / (p - 20e5));
     EXPECT_NEAR(h.get("m"), m0 + mdot * t, 1e-9 * m0);
   }
+  std::printf("figure: p(t) against the closed form, worst relative error of the rise %.3g\n", worst);
   EXPECT_LT(worst, 1e-7);
   // The rise with the rigid-wall modulus would be 2.3x as large: the compliance is seen.
   const double rigid = K * std::log1p(mdot * 0.05 / m0);

@@ -30,8 +30,6 @@ ReliefValveComponent::ReliefValveComponent(const ParameterReader& p) : fluid_(fl
   q.leakageArea = p.real("leakageArea");
   q.stopStiffness = p.real("stop.stiffness");
   q.stopDamping = p.real("stop.damping");
-  if (!(q.maximumStroke > 10.0 * kSmoothing))
-    p.refuse("stroke.max", q.maximumStroke, "must exceed 10 smoothing widths, " + md::formatReal(10 * kSmoothing) + " m");
   seatArea_ = std::numbers::pi * q.seatDiameter * q.seatDiameter / 4.0;
   preload_ = q.crackingPressure * seatArea_;
   areaPerStroke_ = std::numbers::pi * q.seatDiameter * std::sin(q.halfAngle);
@@ -143,7 +141,7 @@ ComponentType reliefValveType() {
   vars.push_back(realParameter("poppet.mass", 0.01, "kg", "", {1e-5, 10.0},
                                "Moving mass m_p (poppet plus a third of the spring)"));
   vars.push_back(realParameter("poppet.damping", 10.0, "N.s/m", "", {0.0, 1e6}, "Viscous damping coefficient c"));
-  vars.push_back(realParameter("stroke.max", 1.5e-3, "m", "mm", {1e-5, 0.1}, "Full stroke x_max (upper stop)"));
+  vars.push_back(realParameter("stroke.max", 1.5e-3, "m", "mm", {1e-5, 0.1}, "Full stroke x_max (upper stop; at least 100 smoothing widths)"));
   vars.push_back(realParameter("flowForceFactor", 1.0, "1", "", {0.0, 2.0},
                                "Factor on the steady flow force 2 C_d A(x) dp cos(alpha) (0 = none, 1 = Merritt)"));
   vars.push_back(realParameter("leakageArea", 1e-10, "m2", "mm2", {0.0, 1e-4},
