@@ -9,3 +9,15 @@ add_executable(gp_circuit_tests
   pressure_source_test.cpp)
 target_link_libraries(gp_circuit_tests PRIVATE gp_circuit_components GTest::gtest_main)
 gtest_discover_tests(gp_circuit_tests TEST_PREFIX "circuit." DISCOVERY_MODE PRE_TEST)
+
+# Through the built FMU binaries (dlopen), with the FMI layer tests' loader.
+find_package(Threads REQUIRED)
+add_executable(gp_circuit_fmu_tests fmu_api_test.cpp)
+target_include_directories(gp_circuit_fmu_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/fmi2)
+target_link_libraries(gp_circuit_fmu_tests PRIVATE gp_circuit_components gp_fmi2_headers GTest::gtest_main
+  ${CMAKE_DL_LIBS} Threads::Threads)
+target_compile_definitions(gp_circuit_fmu_tests PRIVATE GP_FMU_OUTPUT_DIR="${GP_FMU_OUTPUT_DIR}")
+foreach(id Orifice HydraulicVolume PressureSource CheckValve ReliefValve)
+  add_dependencies(gp_circuit_fmu_tests ${id}_fmu)
+endforeach()
+gtest_discover_tests(gp_circuit_fmu_tests TEST_PREFIX "circuit." DISCOVERY_MODE PRE_TEST)
