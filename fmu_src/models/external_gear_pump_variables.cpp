@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "models/external_gear_pump_outputs.hpp"
+#include "models/fluid_parameter_variables.hpp"
 #include "models/variable_builders.hpp"
 
 namespace gp::models::egp {
@@ -67,7 +68,7 @@ std::vector<md::EnumerationType> enumerationTypes() {
 
 std::vector<RealParameterBinding> realParameters() {
   const P d{};
-  return {
+  std::vector<RealParameterBinding> rows = {
       {realParameter("gear.module", d.gear.normalModule, "m", "mm", {0.1e-3, 50e-3}, "Normal module m_n"),
        [](P& p) -> double& { return p.gear.normalModule; }},
       {realParameter("gear.faceWidth", d.gear.faceWidth, "m", "mm", {0.5e-3, 0.5}, "Face width b of both gears"),
@@ -277,45 +278,11 @@ std::vector<RealParameterBinding> realParameters() {
       {realParameter("groove.transition", d.gear.grooveTransition, "rad", "deg", {0.1 * kDeg, 20 * kDeg},
                      "Angle over which a relief groove opens or closes"),
        [](P& p) -> double& { return p.gear.grooveTransition; }},
-      {realParameter("fluid.density15C", d.fluid.density15C, "kg/m3", "", {600.0, 1300.0},
-                     "Liquid density at 15 degC and atmospheric pressure"),
-       [](P& p) -> double& { return p.fluid.density15C; }},
-      {realParameter("fluid.thermalExpansion", d.fluid.thermalExpansion, "1/K", "", {0.0, 2e-3},
-                     "Volumetric thermal expansion coefficient alpha_p"),
-       [](P& p) -> double& { return p.fluid.thermalExpansion; }},
-      {realParameter("fluid.bulkModulus40C", d.fluid.bulkModulus40C, "Pa", "bar", {1e8, 5e9},
-                     "Liquid isothermal tangent bulk modulus at 40 degC, atmospheric pressure"),
-       [](P& p) -> double& { return p.fluid.bulkModulus40C; }},
-      {realParameter("fluid.bulkModulusTemperatureCoefficient", d.fluid.bulkModulusTemperatureCoefficient, "1/K",
-                     "", {0.0, 0.05}, "K_0(T) = K_40 exp(-c (T - 40 degC))"),
-       [](P& p) -> double& { return p.fluid.bulkModulusTemperatureCoefficient; }},
-      {realParameter("fluid.bulkModulusPressureSlope", d.fluid.bulkModulusPressureSlope, "1", "", {0.0, 20.0},
-                     "dK/dp of the liquid (Murnaghan)"),
-       [](P& p) -> double& { return p.fluid.bulkModulusPressureSlope; }},
-      {realParameter("fluid.viscosity40C", d.fluid.viscosity40C, "m2/s", "cSt", {1e-6, 1e-2},
-                     "Kinematic viscosity at 40 degC (ISO VG grade, 46e-6 for VG 46)"),
-       [](P& p) -> double& { return p.fluid.viscosity40C; }},
-      {realParameter("fluid.viscosity100C", d.fluid.viscosity100C, "m2/s", "cSt", {0.5e-6, 1e-3},
-                     "Kinematic viscosity at 100 degC (Walther fit through both points)"),
-       [](P& p) -> double& { return p.fluid.viscosity100C; }},
-      {realParameter("fluid.viscosityPressureCoefficient", d.fluid.viscosityPressureCoefficient, "1/Pa", "",
-                     {0.0, 1e-7}, "Barus pressure-viscosity coefficient"),
-       [](P& p) -> double& { return p.fluid.viscosityPressureCoefficient; }},
-      {realParameter("fluid.specificHeat40C", d.fluid.specificHeat40C, "J/(kg.K)", "", {500.0, 5000.0},
-                     "Liquid specific heat c_p at 40 degC and atmospheric pressure"),
-       [](P& p) -> double& { return p.fluid.specificHeat40C; }},
-      {realParameter("fluid.specificHeatTemperatureSlope", d.fluid.specificHeatTemperatureSlope, "J/(kg.K2)", "",
-                     {-20.0, 20.0}, "Rise of c_p per kelvin"),
-       [](P& p) -> double& { return p.fluid.specificHeatTemperatureSlope; }},
-      {realParameter("fluid.airFraction", d.fluid.airFraction, "1", "%", {0.0, 0.2},
-                     "Entrained free-air volume fraction at atmospheric pressure"),
-       [](P& p) -> double& { return p.fluid.airFraction; }},
-      {realParameter("fluid.airPolytropicExponent", d.fluid.airPolytropicExponent, "1", "", {1.0, 1.4},
-                     "Polytropic exponent of the entrained air"),
-       [](P& p) -> double& { return p.fluid.airPolytropicExponent; }},
-      {realParameter("fluid.minimumPressure", d.fluid.minimumPressure, "Pa", "bar", {1.0, 1e5},
-                     "Cavitation floor: properties are evaluated no lower than this pressure"),
-       [](P& p) -> double& { return p.fluid.minimumPressure; }},
+  };
+  // The fluid.* rows: the table every FMU of the project shares (models/fluid_parameter_variables.hpp).
+  for (const FluidParameterRow& f : fluidParameterRows())
+    rows.push_back({f.variable, [field = f.field](P& p) -> double& { return p.fluid.*field; }});
+  const std::vector<RealParameterBinding> rest = {
       {realParameter("orifice.dischargeCoefficient", d.orifice.dischargeCoefficient, "1", "", {0.1, 1.0},
                      "Discharge coefficient of every opening, groove and port connection"),
        [](P& p) -> double& { return p.orifice.dischargeCoefficient; }},
@@ -342,6 +309,8 @@ std::vector<RealParameterBinding> realParameters() {
                      "Largest internal step (0 = no limit)"),
        [](P& p) -> double& { return p.solver.maximumStep; }},
   };
+  rows.insert(rows.end(), rest.begin(), rest.end());
+  return rows;
 }
 
 std::vector<IntegerParameterBinding> integerParameters() {

@@ -3,6 +3,7 @@
 // the model can never disagree. Variable names are a contract with users: keep them.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -13,10 +14,11 @@ namespace gp::models::egp {
 
 using pump::ExternalGearPumpParameters;
 
-// A Real parameter row and the field of the parameter struct it sets.
+// A Real parameter row and the field of the parameter struct it sets (a std::function: the
+// fluid.* rows are bound through the shared table's member pointers).
 struct RealParameterBinding {
   md::Variable variable;
-  double& (*field)(ExternalGearPumpParameters&);
+  std::function<double&(ExternalGearPumpParameters&)> field;
 };
 // Integer and Enumeration parameters (an Enumeration is an Integer of the C API).
 struct IntegerParameterBinding {

@@ -139,6 +139,7 @@ TEST(HydraulicVolume, ClosedVolumeGainsTheHeatItReceives) {
     h.step(1e-4);
     heat += 0.5 * (q0 + 500.0 * (303.15 - h.get("T"))) * 1e-4;
   }
+  std::printf("figure: internal energy gained / heat received = %.8f\n", (energy() - U0) / heat);
   EXPECT_NEAR((energy() - U0) / heat, 1.0, 1e-5);
   EXPECT_NEAR(h.get("m"), m0, 1e-10 * m0);
   // Heated at constant volume (tau = m c_v / G ~ 0.3 s, so 63 % of the way after 0.3 s): the
