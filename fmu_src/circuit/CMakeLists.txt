@@ -13,6 +13,9 @@ add_library(gp_circuit_components STATIC
 target_link_libraries(gp_circuit_components PUBLIC gp_circuit_runtime)
 set_target_properties(gp_circuit_components PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
-foreach(id Orifice HydraulicVolume PressureSource CheckValve ReliefValve)
+set(circuit_fmus Orifice HydraulicVolume PressureSource CheckValve ReliefValve)
+foreach(id IN LISTS circuit_fmus)
   gp_add_fmu(MODEL_IDENTIFIER ${id} SOURCES fmus/${id}.cpp LINK gp_circuit_components)
 endforeach()
+# For tests/circuit, which loads each of them.
+set_property(GLOBAL PROPERTY GP_CIRCUIT_FMUS ${circuit_fmus})

@@ -17,7 +17,8 @@ target_include_directories(gp_circuit_fmu_tests PRIVATE ${CMAKE_SOURCE_DIR}/test
 target_link_libraries(gp_circuit_fmu_tests PRIVATE gp_circuit_components gp_fmi2_headers GTest::gtest_main
   ${CMAKE_DL_LIBS} Threads::Threads)
 target_compile_definitions(gp_circuit_fmu_tests PRIVATE GP_FMU_OUTPUT_DIR="${GP_FMU_OUTPUT_DIR}")
-foreach(id Orifice HydraulicVolume PressureSource CheckValve ReliefValve)
+get_property(circuit_fmus GLOBAL PROPERTY GP_CIRCUIT_FMUS)
+foreach(id IN LISTS circuit_fmus)
   add_dependencies(gp_circuit_fmu_tests ${id}_fmu)
 endforeach()
 gtest_discover_tests(gp_circuit_fmu_tests TEST_PREFIX "circuit." DISCOVERY_MODE PRE_TEST)
