@@ -38,6 +38,7 @@ constexpr UnitDefinition kUnits[] = {
     {"Hz", {.s = -1}, kHz},
     {"kg", {.kg = 1}, {}},
     {"kg/s", {.kg = 1, .s = -1}, {}},
+    {"kg/(s.Pa)", {.m = 1, .s = 1}, {}},
     {"kg/m3", {.kg = 1, .m = -3}, {}},
     {"kg.m2", {.kg = 1, .m = 2}, {}},
     {"m3/s", {.m = 3, .s = -1}, kM3PerS},
