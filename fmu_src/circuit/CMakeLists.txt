@@ -1,3 +1,18 @@
-# The circuit components: physics in small libraries (one folder each), one gp_add_fmu per FMU.
+# The circuit components as FMUs (fmu_src/circuit/README.md): runtime/ turns a component
+# written as a small ODE into a gp::fmi2::Model, components/ holds the physics and the
+# variable table of each, fmus/ the one file per FMU that names its component.
+# prime_mover/ and line/ hold the PrimeMover's and the HydraulicLine's physics (libraries
+# without FMI, tested in tests/circuit_line) and their bindings.
+add_subdirectory(runtime)
 add_subdirectory(prime_mover)
 add_subdirectory(line)
+
+add_library(gp_circuit_components STATIC
+  components/two_port_flow.cpp
+  components/orifice.cpp)
+target_link_libraries(gp_circuit_components PUBLIC gp_circuit_runtime)
+set_target_properties(gp_circuit_components PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+foreach(id Orifice)
+  gp_add_fmu(MODEL_IDENTIFIER ${id} SOURCES fmus/${id}.cpp LINK gp_circuit_components)
+endforeach()
