@@ -16,3 +16,12 @@ set_target_properties(gp_circuit_components PROPERTIES CXX_VISIBILITY_PRESET hid
 foreach(id Orifice)
   gp_add_fmu(MODEL_IDENTIFIER ${id} SOURCES fmus/${id}.cpp LINK gp_circuit_components)
 endforeach()
+
+# PrimeMover on the runtime (a 1-state ODE); HydraulicLine, a delay element with a history,
+# on gp::fmi2::Model directly (line/hydraulic_line_model.hpp says why).
+gp_add_fmu(MODEL_IDENTIFIER PrimeMover
+  SOURCES fmus/PrimeMover.cpp prime_mover/prime_mover_component.cpp
+  LINK gp_prime_mover gp_circuit_runtime)
+gp_add_fmu(MODEL_IDENTIFIER HydraulicLine
+  SOURCES fmus/HydraulicLine.cpp line/hydraulic_line_model.cpp line/hydraulic_line_variables.cpp
+  LINK gp_hydraulic_line gp_circuit_runtime)

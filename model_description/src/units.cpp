@@ -44,6 +44,8 @@ constexpr UnitDefinition kUnits[] = {
     {"Pa", {.kg = 1, .m = -1, .s = -2}, kPa},
     {"1/Pa", {.kg = -1, .m = 1, .s = 2}, {}},
     {"Pa.s", {.kg = 1, .m = -1, .s = -1}, kPaS},
+    // TLM characteristic impedance for mass flows, Zc = a / A (circuit contract).
+    {"Pa.s/kg", {.m = -1, .s = -1}, {}},
     {"m2/s", {.m = 2, .s = -1}, kM2PerS},
     {"N", {.kg = 1, .m = 1, .s = -2}, {}},
     {"N/m", {.kg = 1, .s = -2}, {}},

@@ -35,7 +35,8 @@ void run(TransmissionLine& line, double tEnd, double h, const std::function<Line
     const LineInputs u = inputs(line);
     if (observe) observe(line, u);
     // Communication points t0 + i h, as a master computing them from the start.
-    line.advance(t0 + static_cast<double>(i + 1) * h - line.time(), u, {});
+    const double from = line.time();
+    line.advance(from, t0 + static_cast<double>(i + 1) * h - from, u, {});
   }
 }
 
@@ -231,13 +232,13 @@ TEST(TransmissionLine, RefusesAStepLongerThanTheDelay) {
   TransmissionLine line(parameters(), 0.0);
   const double T = line.properties().delay;
   try {
-    line.advance(1.01 * T, {0.0, kP0}, {});
+    line.advance(0.0, 1.01 * T, {0.0, kP0}, {});
     FAIL() << "accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("exceeds the line's delay"), std::string::npos) << e.what();
   }
   EXPECT_EQ(line.time(), 0.0);  // refused before anything changed
-  line.advance(T, {0.0, kP0}, {});  // exactly one delay is fine
+  line.advance(0.0, T, {0.0, kP0}, {});  // exactly one delay is fine
 }
 
 TEST(TransmissionLine, StateRoundTripContinuesBitwise) {
@@ -273,7 +274,7 @@ TEST(TransmissionLine, CharacteristicRatesPredictTheNextStep) {
     const LineCharacteristics before = line.characteristics();
     const double h = T / 1000.0;
     TransmissionLine probe = line;
-    probe.advance(h, u, {});
+    probe.advance(probe.time(), h, u, {});
     const double scale = 1e5 * 3.0 / T;  // Pa/s, the size of the rates here
     EXPECT_NEAR((probe.characteristics().a - before.a) / h, rate.a, 0.02 * scale) << alpha;
     EXPECT_NEAR((probe.characteristics().b - before.b) / h, rate.b, 0.02 * scale) << alpha;

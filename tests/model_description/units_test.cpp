@@ -40,6 +40,10 @@ TEST(Units, BaseUnitExponents) {
   EXPECT_EQ(findUnit("Pa.s")->base.s, -1);
   EXPECT_EQ(findUnit("W")->base.s, -3);
   EXPECT_EQ(findUnit("kg/m3")->base.m, -3);
+  // The TLM impedance for mass flows: Pa.s/kg = m^-1 s^-1.
+  EXPECT_EQ(findUnit("Pa.s/kg")->base.kg, 0);
+  EXPECT_EQ(findUnit("Pa.s/kg")->base.m, -1);
+  EXPECT_EQ(findUnit("Pa.s/kg")->base.s, -1);
 }
 
 TEST(Units, TheBriefsUnitsAreAllKnownAndUnique) {

@@ -27,7 +27,7 @@ struct LineParameters {
   double wallBulkModulus = 2.1e10;
   double referencePressure = 100e5;     // Pa, where a, Zc, rho are evaluated
   double referenceTemperature = 323.15;  // K
-  double initialPressure = 1e5;          // Pa, uniform at the start
+  double initialPressure = 101325.0;     // Pa, uniform at the start (atmospheric)
   double initialMassFlow = 0.0;          // kg/s, uniform at the start, from a to b
   // Krus' low-pass factor alpha in [0, 1) on the arriving characteristics (0: lossless),
   // per a step of one delay; see TransmissionLine.

@@ -51,7 +51,7 @@ WaveSample TransmissionLine::sampleNow(const LineInputs& u) const {
   return {time_, 2.0 * pressureA(u.massFlowA) - c_.a, 2.0 * u.pressureB - c_.b};
 }
 
-void TransmissionLine::advance(double h, const LineInputs& u, const LineInputs& rates) {
+void TransmissionLine::advance(double from, double h, const LineInputs& u, const LineInputs& rates) {
   const double T = properties_.delay;
   if (!(h > 0.0) || !std::isfinite(h))
     throw std::invalid_argument("communication step " + text(h) + " s must be positive");
@@ -60,6 +60,9 @@ void TransmissionLine::advance(double h, const LineInputs& u, const LineInputs& 
     throw std::invalid_argument("communication step " + text(h) + " s exceeds the line's delay " + text(T) +
                                 " s (length / waveSpeed): the wave arriving at the step's end would have left the "
                                 "other end during the step, from inputs not yet known; use steps <= delay");
+  if (!std::isfinite(from) || std::abs(from - time_) > 1e-9 * (std::abs(time_) + T))
+    throw std::invalid_argument("step from t = " + text(from) + " s, but the line is at t = " + text(time_) + " s");
+  time_ = from;
   history_.append(sampleNow(u));
   const double end = time_ + h;
   // The characteristics over the step are the history over [t - T, t + h - T] (to <= t up

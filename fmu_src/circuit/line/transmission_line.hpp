@@ -60,9 +60,10 @@ class TransmissionLine {
   double pressureA(double massFlowA) const { return c_.a + properties_.impedance * massFlowA; }
   double massFlowIntoLineB(double pressureB) const { return (pressureB - c_.b) / properties_.impedance; }
 
-  // Advances from time() by h (0 < h <= delay, std::invalid_argument otherwise) with the
-  // inputs at time() ramped over the step at `rates`.
-  void advance(double h, const LineInputs& inputs, const LineInputs& rates);
+  // Advances from `from` (the caller's clock: time() up to rounding) to from + h
+  // (0 < h <= delay, std::invalid_argument otherwise, nothing changed) with the inputs at
+  // `from` ramped over the step at `rates`.
+  void advance(double from, double h, const LineInputs& inputs, const LineInputs& rates);
   // d/dt of the characteristics at time() along the line's own trajectory (the present
   // inputs complete the history's last segment where the delay reaches it).
   LineCharacteristics characteristicRates(const LineInputs& inputs) const;
