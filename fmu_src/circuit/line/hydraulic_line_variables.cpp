@@ -1,6 +1,7 @@
 #include "circuit/line/hydraulic_line_variables.hpp"
 
 #include "circuit/runtime/circuit_variables.hpp"
+#include "model_description/xml_writer.hpp"
 #include "models/variable_builders.hpp"
 
 namespace gp::circuit {
@@ -69,7 +70,8 @@ LineParameters readLineParameters(const ParameterReader& p) {
   r.fluid = fluidModel(p).parameters();
   if (r.referencePressure < r.fluid.minimumPressure)
     p.refuse("referencePressure", r.referencePressure,
-             "below fluid.minimumPressure, the cavitation floor: the line's wave speed needs a liquid state");
+             "below fluid.minimumPressure = " + md::formatReal(r.fluid.minimumPressure) +
+                 " Pa, the cavitation floor: the line's wave speed needs a liquid state");
   return r;
 }
 

@@ -63,6 +63,10 @@ void TransmissionLine::advance(double from, double h, const LineInputs& u, const
   if (!std::isfinite(from) || std::abs(from - time_) > 1e-9 * (std::abs(time_) + T))
     throw std::invalid_argument("step from t = " + text(from) + " s, but the line is at t = " + text(time_) + " s");
   time_ = from;
+  // This step's query starts at from - T: what lies before it is needed no more (pruned
+  // here, with the caller's clock, rather than at the end of the last step, whose end may
+  // differ from `from` by rounding).
+  history_.forgetBefore(time_ - T);
   history_.append(sampleNow(u));
   const double end = time_ + h;
   // The characteristics over the step are the history over [t - T, t + h - T] (to <= t up
@@ -84,8 +88,6 @@ void TransmissionLine::advance(double from, double h, const LineInputs& u, const
   massGain_ += inflowA + inflowB;
   c_ = next;
   time_ = end;
-  // The next step's query is later than end - T; keep the sample at or before it.
-  history_.forgetBefore(end - T);
 }
 
 LineCharacteristics TransmissionLine::characteristicRates(const LineInputs& u) const {
