@@ -103,8 +103,9 @@ class CircuitFmu : public ::testing::TestWithParam<Scenario> {
         const double r = (i % 4 == 3) ? 0.0 : rate;  // some held steps (CVODES keeps its history)
         EXPECT_EQ(setDerivatives(c, &ref, 1, &order, &r), fmi2OK) << log.all();
       }
-      if (i % 3 == 2)
+      if (i % 3 == 2) {
         for (const auto& [name, value] : scenario.start) EXPECT_EQ(set(c, name, value), fmi2OK);
+      }
       EXPECT_EQ(fmu.get<fmi2DoStepTYPE>("fmi2DoStep")(c, t, scenario.step, fmi2True), fmi2OK) << log.all();
       t += scenario.step;
       for (const std::string& name : type.outputs) trace.push_back(get(c, name));
