@@ -71,6 +71,14 @@ class ExternalGearPumpModel final : public fmi2::Model {
   void calculateParameters(ValueStore& values) override {
     const pump::ExternalGearPumpParameters p = readParameters(values);
     writeGeometry(values, geometryOf(p));
+    // The outputs at the initial state too: a master may read them in Initialization Mode
+    // (FMI 2.0 sec. 3.2.3), as fmumaster cosim does to exchange the connected values before
+    // the first step. The pump built for that is replaced by a fresh one at
+    // exitInitialization, so what follows never depends on whether outputs were read here.
+    pump_ = buildPump(values);
+    const pump::PumpInputs u = readInputs(values);
+    pump_->start(0.0, u);
+    writeOutputs(values, pump_->state(), pump_->shaftAngle(), u);
   }
 
   void exitInitialization(ValueStore& values, double startTime) override {
