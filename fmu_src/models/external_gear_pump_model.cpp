@@ -46,6 +46,7 @@ class ExternalGearPumpModel final : public fmi2::Model {
       : context_(std::move(context)), info_(describe(coupling)), reals_(realParameters()),
         integers_(integerParameters()), booleans_(booleanParameters()), strings_(stringParameters()),
         inputs_(inputs(coupling)), realOutputs_(realOutputs(coupling)), integerOutputs_(integerOutputs()),
+        stepMeans_(stepMeanOutputs()),
         geometryRows_(geometryParameters()) {
     // The binding rows come from fresh tables: give them the value references of the
     // described one, once; from here on every value is found by its row.
@@ -63,6 +64,7 @@ class ExternalGearPumpModel final : public fmi2::Model {
     for (auto& b : inputs_) assign(b.variable);
     for (auto& b : realOutputs_) assign(b.variable);
     for (auto& b : integerOutputs_) assign(b.variable);
+    for (auto& b : stepMeans_) assign(b.variable);
     for (auto& b : geometryRows_) assign(b.variable);
     shaftAngleVr_ = byName.at("shaft.angle");
     toothSpaceAngleVr_ = byName.at("toothSpace.psi");
@@ -79,6 +81,7 @@ class ExternalGearPumpModel final : public fmi2::Model {
     const pump::PumpInputs u = readInputs(values);
     pump_->start(0.0, u);
     writeOutputs(values, pump_->state(), pump_->shaftAngle(), u);
+    writeInitialStepMeans(values, u);
   }
 
   void exitInitialization(ValueStore& values, double startTime) override {
@@ -88,6 +91,7 @@ class ExternalGearPumpModel final : public fmi2::Model {
     pump_->start(startTime, readInputs(values));
     warnOutsidePropertyRange(values);
     updateOutputs(values);
+    writeInitialStepMeans(values, readInputs(values));
   }
 
   void updateOutputs(ValueStore& values) override {
@@ -134,6 +138,7 @@ class ExternalGearPumpModel final : public fmi2::Model {
     // tracked tooth space's position angle (drive gear) wraps at 2 pi.
     out[shaftAngleVr_] = u.shaftSpeed;
     out[toothSpaceAngleVr_] = u.shaftSpeed;
+    for (const StepMeanBinding& b : stepMeans_) out[b.variable.valueReference] = 0.0;  // discrete
   }
 
   void doStep(ValueStore& values, const fmi2::InputDerivatives& derivatives, double currentTime,
@@ -142,12 +147,17 @@ class ExternalGearPumpModel final : public fmi2::Model {
     const pump::PumpInputRates r = readRates(derivatives);
     const solvers::IntegratorStatistics before = pump_->statistics();
     const int revolutionsBefore = pump_->revolutionMeans().completedRevolutions;
+    const std::vector<double> quadraturesBefore(pump_->integrator().quadratures().begin(),
+                                                pump_->integrator().quadratures().end());
     try {
       pump_->advance(currentTime + stepSize, u, r);
     } catch (const solvers::IntegrationFailure& e) {
       throw StepDiscarded("the integrator could not complete the step from t = " + md::formatReal(currentTime) +
                           " s by " + md::formatReal(stepSize) + " s (state before the step kept): " + e.what());
     }
+    const std::span<const double> quadratures = pump_->integrator().quadratures();
+    for (const StepMeanBinding& b : stepMeans_)
+      values.reals[b.variable.valueReference] = (quadratures[b.quadrature] - quadraturesBefore[b.quadrature]) / stepSize;
     updateOutputs(values);
     warnOutsidePropertyRange(values);
     logStep(currentTime, stepSize, before, revolutionsBefore);
@@ -205,6 +215,14 @@ class ExternalGearPumpModel final : public fmi2::Model {
     const OutputSources sources{*pump_, state, shaftAngle, u, f, mesh};
     for (const RealOutputBinding& b : realOutputs_) values.reals[b.variable.valueReference] = b.value(sources);
     for (const IntegerOutputBinding& b : integerOutputs_) values.integers[b.variable.valueReference] = b.value(sources);
+  }
+
+  // Before the first step the step means are the instantaneous flows at the initial state.
+  void writeInitialStepMeans(ValueStore& values, const pump::PumpInputs& u) const {
+    const pump::NetworkFlows f = pump_->flows(u);
+    const pump::dynamics::MeshLoad mesh = pump_->meshLoadAt(f, pump_->shaftAngle());
+    const OutputSources sources{*pump_, pump_->state(), pump_->shaftAngle(), u, f, mesh};
+    for (const StepMeanBinding& b : stepMeans_) values.reals[b.variable.valueReference] = b.initial(sources);
   }
 
   // logSolver: CVODES' work in this step; logEvents: revolutions completed, restarts.
@@ -340,6 +358,7 @@ class ExternalGearPumpModel final : public fmi2::Model {
   std::vector<InputBinding> inputs_;
   std::vector<RealOutputBinding> realOutputs_;
   std::vector<IntegerOutputBinding> integerOutputs_;
+  std::vector<StepMeanBinding> stepMeans_;
   std::vector<GeometryBinding> geometryRows_;
   unsigned shaftAngleVr_ = 0;
   unsigned toothSpaceAngleVr_ = 0;

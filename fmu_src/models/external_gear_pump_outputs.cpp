@@ -367,6 +367,26 @@ std::vector<RealOutputBinding> realOutputs(PortCoupling coupling) {
   return rows;
 }
 
+std::vector<StepMeanBinding> stepMeanOutputs() {
+  const auto stepMean = [](std::string name, std::string description) {
+    md::Variable v = realOutput(std::move(name), "kg/s", "", V{}, std::move(description));
+    v.variability = md::Variability::discrete;
+    return v;
+  };
+  return {
+      {stepMean("inlet.m_flow_step",
+                "Mass flow into the pump at the inlet, mean over the last communication step (the mass that "
+                "entered divided by the step): connect this to a volume or tank, which then loses exactly the "
+                "mass the pump took in"),
+       simulation::qInletMass, [](const S& s) { return s.flows.inletMassFlow; }},
+      {stepMean("outlet.m_flow_step",
+                "Mass flow out of the pump at the outlet, mean over the last communication step (the mass "
+                "delivered divided by the step): connect this to a volume, which then receives exactly the "
+                "mass the pump delivered"),
+       simulation::qOutletMass, [](const S& s) { return s.flows.outletMassFlow; }},
+  };
+}
+
 std::vector<IntegerOutputBinding> integerOutputs() {
   std::vector<IntegerOutputBinding> rows{
       {integerOutput("performance.completedRevolutions", "Revolutions completed; the performance means are valid from 1"),

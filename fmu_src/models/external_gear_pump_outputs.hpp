@@ -35,6 +35,16 @@ struct IntegerOutputBinding {
   md::Variable variable;
   int (*value)(const OutputSources&);
 };
+// A port's mass flow as its mean over the last communication step (delivered mass / step,
+// from the pump's own quadrature): a discrete output, set by fmi2DoStep only (the value to
+// connect to a volume, which then receives exactly the mass the pump delivered; the
+// instantaneous flow, sampled, misses the ripple between the points). Before the first
+// step: the instantaneous flow.
+struct StepMeanBinding {
+  md::Variable variable;
+  std::size_t quadrature;  // simulation::Quadrature of the flow
+  double (*initial)(const OutputSources&);
+};
 // A calculated parameter from the preprocessed geometry.
 struct GeometryBinding {
   md::Variable variable;
@@ -56,6 +66,7 @@ enum class PortCoupling { pressure, transmissionLine };
 std::vector<InputBinding> inputs(PortCoupling coupling = PortCoupling::pressure);
 std::vector<RealOutputBinding> realOutputs(PortCoupling coupling = PortCoupling::pressure);
 std::vector<IntegerOutputBinding> integerOutputs();
+std::vector<StepMeanBinding> stepMeanOutputs();
 std::vector<GeometryBinding> geometryParameters();
 
 }  // namespace gp::models::egp

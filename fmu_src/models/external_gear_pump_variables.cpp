@@ -413,6 +413,7 @@ md::ModelInfo describe(PortCoupling coupling) {
   for (auto& b : inputs(coupling)) vars.push_back(b.variable);
   for (auto& b : realOutputs(coupling)) vars.push_back(b.variable);
   for (auto& b : integerOutputs()) vars.push_back(b.variable);
+  for (auto& b : stepMeanOutputs()) vars.push_back(b.variable);
   for (auto& b : realParameters()) vars.push_back(b.variable);
   for (auto& b : integerParameters()) vars.push_back(b.variable);
   for (auto& b : booleanParameters()) vars.push_back(b.variable);
