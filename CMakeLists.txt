@@ -15,6 +15,7 @@ endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(GP_FMU_OUTPUT_DIR ${CMAKE_BINARY_DIR}/fmus)
+set(GP_CIRCUIT_OUTPUT_DIR ${CMAKE_BINARY_DIR}/circuits)
 set(GP_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "shared/ folder beside the repo (test data)")
 
 # Link-time optimisation: the right-hand side calls across the pump library's files many

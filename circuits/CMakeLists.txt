@@ -5,7 +5,6 @@
 # stages build/circuits/<name>/ (SystemStructure.ssd and resources/<id>.fmu: a bare .ssd
 # that fmumaster cosim runs in place) and zips it to build/circuits/<name>.ssp, the archive
 # to hand to another tool. The .ssd names its FMUs as resources/<id>.fmu.
-set(GP_CIRCUIT_OUTPUT_DIR ${CMAKE_BINARY_DIR}/circuits)
 
 function(gp_add_circuit)
   cmake_parse_arguments(PARSE_ARGV 0 ARG "" "NAME;SSD" "FMUS")

@@ -3,6 +3,6 @@
 # and EHD coupling), geometry, friction, gear dynamics, fluid network, gear micromotion, model
 # description, FMI layer, master, checker, fmu (through the zipped FMU and the master),
 # robustness, portability, benchmarks. Each area has its own CMakeLists.txt.
-foreach(area unit films mixed_lubrication elastic geometry friction dynamics fluid micromotion model_description fmi2 circuit circuit_line master check fmu robustness portability benchmarks)
+foreach(area unit films mixed_lubrication elastic geometry friction dynamics fluid micromotion model_description fmi2 circuit circuit_line circuits master check fmu robustness portability benchmarks)
   add_subdirectory(${area})
 endforeach()
