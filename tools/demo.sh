@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing, builds and packages the FMUs, then simulates the
 # default ExternalGearPump (2000 rpm, 1 -> 101 bar, ISO VG 46 at 50 degC) through fmumaster
-# and prints a summary. Output files land in build/demo/.
+# and prints a summary; then co-simulates the pump in its circuit (motor, hose, relief valve,
+# load orifice: tools/demo_circuit.sh). Output files land in build/demo/.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/tools/build.sh"
@@ -147,3 +148,6 @@ awk -F, '
   }' "$films_csv"
 echo "Time series: $films_csv"
 echo "Variables and parameters: $out/external_gear_pump_info.txt"
+
+# The second part of the main job: the pump in a hydraulic circuit (tools/demo_circuit.sh).
+"$root/tools/demo_circuit.sh"
