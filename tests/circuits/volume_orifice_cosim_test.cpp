@@ -11,10 +11,11 @@
 //
 // The circuit (chosen, plausible): Q = 1.7 kg/s (~120 L/min), 0.5 L of steel-walled volume,
 // a 5 mm orifice at the default C_d 0.7 and Re_cr 1000, oil at 80 degC (default VG 46 with
-// 0.5 % air), a 1 bar tank: ~91 bar rise, tau ~3.6 ms. Hot oil and a large orifice keep the
+// 0.5 % air), a 1 bar tank: ~91 bar rise, tau ~3.5 ms. Hot oil and a large orifice keep the
 // laminar regularisation small (its transition pressure p_cr ~ 6 kPa): it raises the steady
-// pressure by (p_cr/dp)^2/2 ~ 2e-7 of the rise. With the Orifice's default 2 mm at 50 degC
-// p_cr is 2.7 bar, and the shift 5.6e-4: there the turbulent closed form is not the steady state.
+// pressure by (p_cr/dp)^2/2 ~ 2e-7 of the rise. With the Orifice's default 2 mm at 50 degC and
+// 80 bar, p_cr is 2.7 bar and the shift 5.6e-4: there the turbulent closed form is not the
+// steady state to 1e-6.
 #include <gtest/gtest.h>
 
 #include <algorithm>
