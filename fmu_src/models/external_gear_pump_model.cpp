@@ -75,9 +75,22 @@ class ExternalGearPumpModel final : public fmi2::Model {
     writeGeometry(values, geometryOf(p));
     // The outputs at the initial state too: a master may read them in Initialization Mode
     // (FMI 2.0 sec. 3.2.3), as fmumaster cosim does to exchange the connected values before
-    // the first step. The pump built for that is replaced by a fresh one at
+    // the first step. The pump built for that is rebuilt only when a parameter changed (a
+    // master sets inputs and reads outputs many times here), and replaced by a fresh one at
     // exitInitialization, so what follows never depends on whether outputs were read here.
-    pump_ = buildPump(values);
+    std::vector<double> key;
+    for (const auto& b : reals_) key.push_back(values.reals.at(b.variable.valueReference));
+    for (const auto& b : integers_) key.push_back(values.integers.at(b.variable.valueReference));
+    for (const auto& b : booleans_) key.push_back(values.booleans.at(b.variable.valueReference));
+    std::vector<std::string> strings;
+    for (const auto& b : strings_) strings.push_back(values.strings.at(b.variable.valueReference));
+    if (!pump_ || key != initializationKey_ || strings != initializationStrings_) {
+      pump_.reset();  // a failed build leaves none
+      pump_ = buildPump(values);
+      initializationKey_ = std::move(key);
+      initializationStrings_ = std::move(strings);
+    }
+    pumpFromInitialization_ = true;
     const pump::PumpInputs u = readInputs(values);
     pump_->start(0.0, u);
     writeOutputs(values, pump_->state(), pump_->shaftAngle(), u);
@@ -85,7 +98,10 @@ class ExternalGearPumpModel final : public fmi2::Model {
   }
 
   void exitInitialization(ValueStore& values, double startTime) override {
+    initializationKey_.clear();
+    pump_.reset();
     pump_ = buildPump(values);
+    pumpFromInitialization_ = false;
     warnedRangeFlags_ = 0;
     writeGeometry(values, pump_->geometry());
     pump_->start(startTime, readInputs(values));
@@ -178,7 +194,9 @@ class ExternalGearPumpModel final : public fmi2::Model {
     const unsigned warned = in.u32();
     // A fresh model builds its pump from the state's parameters first; nothing is kept
     // until everything has been read and accepted.
-    std::unique_ptr<pump::ExternalGearPump> built = pump_ ? nullptr : buildPump(values);
+    // (An Initialization Mode pump may have been built from parameters set differently since.)
+    std::unique_ptr<pump::ExternalGearPump> built =
+        pump_ && !pumpFromInitialization_ ? nullptr : buildPump(values);
     pump::ExternalGearPump& target = built ? *built : *pump_;
     const pump::ExternalGearPump::Snapshot snapshot = readSnapshot(in, target.state().size());
     in.expectEnd();
@@ -188,6 +206,7 @@ class ExternalGearPumpModel final : public fmi2::Model {
       throw ModelError(std::string("the FMU state does not fit this pump: ") + e.what());
     }
     if (built) pump_ = std::move(built);
+    pumpFromInitialization_ = false;
     warnedRangeFlags_ = warned;
   }
 
@@ -366,6 +385,10 @@ class ExternalGearPumpModel final : public fmi2::Model {
   std::filesystem::path loadedTablePath_;
   unsigned warnedRangeFlags_ = 0;
   std::unique_ptr<pump::ExternalGearPump> pump_;
+  // The parameters the Initialization Mode pump was built from (calculateParameters).
+  std::vector<double> initializationKey_;
+  std::vector<std::string> initializationStrings_;
+  bool pumpFromInitialization_ = false;  // pump_ is calculateParameters', not exitInitialization's
   std::optional<pump::PumpGeometry> cachedGeometry_;
   std::string cachedKey_;
 };

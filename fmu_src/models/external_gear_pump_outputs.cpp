@@ -1,5 +1,6 @@
 #include "models/external_gear_pump_outputs.hpp"
 
+#include <algorithm>
 #include <array>
 #include <string>
 
@@ -87,12 +88,12 @@ std::vector<RealOutputBinding> realOutputs(PortCoupling coupling) {
       {realOutput("inlet.V_flow", "m3/s", "L/min", V{"inlet.p", "inlet.T"},
                   "Volume flow into the pump at the inlet, at inlet line density"),
        [](const S& s) { return s.flows.inletVolumeFlow; }},
-      {realOutput("outlet.V_flow", "m3/s", "L/min", V{"outlet.p", "inlet.T"},
+      {realOutput("outlet.V_flow", "m3/s", "L/min", V{"outlet.p", "outlet.T", "inlet.T"},
                   "Volume flow out of the pump at the outlet, at outlet chamber density"),
        [](const S& s) { return s.flows.outletVolumeFlow; }},
       {realOutput("inlet.m_flow", "kg/s", "", V{"inlet.p", "inlet.T"}, "Mass flow into the pump at the inlet"),
        [](const S& s) { return s.flows.inletMassFlow; }},
-      {realOutput("outlet.m_flow", "kg/s", "", V{"outlet.p", "inlet.T"}, "Mass flow out of the pump at the outlet"),
+      {realOutput("outlet.m_flow", "kg/s", "", V{"outlet.p", "outlet.T", "inlet.T"}, "Mass flow out of the pump at the outlet"),
        [](const S& s) { return s.flows.outletMassFlow; }},
       {realOutput("shaft.torque", "N.m", "", kSpeedAndProperties,
                   "Torque the drive must supply (pressure moments, viscous shear, mesh and bearing friction; "
@@ -170,7 +171,7 @@ std::vector<RealOutputBinding> realOutputs(PortCoupling coupling) {
       {realOutput("drain.T", "K", "degC", V{"inlet.T"}, "Temperature in the drain volume around the shafts"),
        [](const S& s) { return s.temperature(s.pump.layout().drainVolume()); }},
       // The thermal balance.
-      {realOutput("outlet.T_out", "K", "degC", V{"outlet.p", "inlet.T"},
+      {realOutput("outlet.T_out", "K", "degC", V{"outlet.p", "outlet.T", "inlet.T"},
                   "Temperature of fluid leaving through the outlet (outlet chamber throttled to outlet.p)"),
        [](const S& s) { return s.flows.outletOutflowTemperature; }},
       {realOutput("inlet.T_out", "K", "degC", V{"inlet.p", "inlet.T"},
@@ -348,10 +349,11 @@ std::vector<RealOutputBinding> realOutputs(PortCoupling coupling) {
     V depends;
     for (const std::string& name : row.variable.dependsOn) {
       if (name == "inlet.p" || name == "outlet.p") {
+        // The port solve evaluates the line's fluid at the port's entering temperature.
         const std::string port = name.substr(0, name.size() - 2);
-        depends.push_back(port + ".c");
-        depends.push_back(port + ".Zc");
-      } else {
+        for (const char* input : {".c", ".Zc", ".T"})
+          if (std::find(depends.begin(), depends.end(), port + input) == depends.end()) depends.push_back(port + input);
+      } else if (std::find(depends.begin(), depends.end(), name) == depends.end()) {
         depends.push_back(name);
       }
     }
@@ -361,7 +363,7 @@ std::vector<RealOutputBinding> realOutputs(PortCoupling coupling) {
               {{realOutput("inlet.p", "Pa", "bar", V{"inlet.c", "inlet.Zc", "inlet.T"},
                            "Pressure at the inlet port, c + Zc m of the inlet line"),
                 [](const S& s) { return s.flows.inletPortPressure; }},
-               {realOutput("outlet.p", "Pa", "bar", V{"outlet.c", "outlet.Zc", "inlet.T"},
+               {realOutput("outlet.p", "Pa", "bar", V{"outlet.c", "outlet.Zc", "outlet.T", "inlet.T"},
                            "Pressure at the outlet port, c + Zc m of the outlet line"),
                 [](const S& s) { return s.flows.outletPortPressure; }}});
   return rows;

@@ -149,8 +149,10 @@ void FluidNetwork::updateStates(std::span<const double> y, double inletTemperatu
 }
 
 void FluidNetwork::updateLineStates(const PumpInputs& in) const {
-  // The line states depend on the inputs only, constant over a communication step; fluid
-  // entering the pump has the entering temperature of its port (inlet.T, outlet.T).
+  // The line states depend on the port pressures and temperatures only: constant over a
+  // communication step at held inputs (at the end of a transmission line the pressure moves
+  // with the port flow, and the cache misses); fluid entering the pump has the entering
+  // temperature of its port (inlet.T, outlet.T).
   const std::array<double, 4> key{in.inletPressure, in.outletPressure, in.inletTemperature, in.outletTemperature};
   if (linesValid_ && key == cachedLineInputs_) return;
   lineStates_ = {fluid_.at(in.inletPressure, in.inletTemperature), fluid_.at(in.outletPressure, in.outletTemperature)};

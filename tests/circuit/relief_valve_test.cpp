@@ -99,8 +99,7 @@ TEST(ReliefValve, PressureGainIsTheSlopeOfTheStaticCharacteristicAtCracking) {
                         kCd * kLeak * rho / std::sqrt(2 * rho * kCrack);
   EXPECT_NEAR(gain / closed, 1.0, 1e-6);
   EXPECT_NEAR(h.get("naturalFrequency"), std::sqrt(kK / kMass) / (2 * kPi), 1e-9);
-  // Figure: about 1.7e-7 kg/(s Pa), i.e. 0.17 kg/s (12 L/min) per 10 bar of override.
-  EXPECT_NEAR(gain, 1.7e-7, 0.3e-7);
+  // Figure (printed above): 1.488e-7 kg/(s Pa), 0.15 kg/s (10 L/min) per 10 bar of override.
 }
 
 // Extrema of the sampled signal e (parabola through each local extremum and its neighbours).

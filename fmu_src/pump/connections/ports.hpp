@@ -26,8 +26,9 @@ class Ports final : public Connection {
   // chamber at (chamberPressure, chamber) and the line's fluid at (p, lineTemperature).
   // g(p) = p - c - Z_c m(p) rises strictly (dg/dp = 1 + Z_c G, G the orifice's
   // conductance), and its root lies between c and the chamber pressure: Newton, kept
-  // inside that bracket by bisection. Converged to 1e-9 of the pressure (about 1 mPa at
-  // 100 bar), from the same start every time, so the result is a function of its arguments.
+  // inside that bracket by bisection. Converged to 1e-9 of |c| + |p_chamber| + 1 bar (about
+  // 20 mPa at 100 bar), from the same start every time, so the result is a function of its
+  // arguments.
   double linePressure(bool inlet, double chamberPressure, const fluid::FluidState& chamber, double waveVariable,
                       double impedance, double lineTemperature) const;
 

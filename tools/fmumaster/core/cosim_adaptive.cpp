@@ -7,15 +7,18 @@
 // of the tolerance (|new - assumed| / (rtol nominal + rtol max(|new|, |assumed|))); the max
 // over the continuous Real connections is the step's error. A step with error > 1 is
 // rolled back (fmi2SetFMUstate of every FMU to its state at t_k) and redone smaller; after
-// an accepted step the next grows. The controller is the standard one for an error
-// estimate of order 2 (Hairer, Norsett, Wanner, "Solving ODEs I", sec. II.4):
-// h_new = h min(facMax, max(facMin, safety (1/err)^(1/2))), no growth right after a rejection.
+// an accepted step the next grows. The controller is the standard one (Hairer, Norsett,
+// Wanner, "Solving ODEs I", sec. II.4) per connection, with the order of its estimate: a held
+// input's error grows as h (exponent 1), an extrapolated one's as h^2 (exponent 1/2):
+// h_new = h min(facMax, max(facMin, safety min_k (1/err_k)^(1/q_k))), no growth right after a
+// rejection.
 // Extrapolation uses accepted values only: slopes are taken at t_k before the first attempt
 // and the history advances at acceptance.
 #include "core/cosim_adaptive.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "core/error.hpp"
@@ -99,17 +102,25 @@ void setInputDerivatives(Coupling& coupling, const std::vector<ConnectionRole>& 
   }
 }
 
-// The step's error in tolerances: how far each connection's new value lies from the one
-// its receiver assumed.
-double couplingError(Coupling& coupling, const std::vector<ConnectionRole>& roles, const std::vector<double>& before,
-                     const std::vector<double>& slopes, const double step) {
+// The step's error in tolerances (how far each connection's new value lies from the one
+// its receiver assumed; the largest decides acceptance) and the step factor each
+// connection's error asks for, (1/err)^(1/q) with q its estimate's order (the smallest wins).
+struct CouplingError {
   double worst = 0.0;
+  double factor = std::numeric_limits<double>::infinity();
+};
+
+CouplingError couplingError(Coupling& coupling, const std::vector<ConnectionRole>& roles,
+                            const std::vector<double>& before, const std::vector<double>& slopes, const double step) {
+  CouplingError e;
   for (std::size_t k = 0; k < roles.size(); ++k) {
     if (!roles[k].estimated) continue;
     const double assumed = before[k] + (roles[k].interpolated ? slopes[k] * step : 0.0);
-    worst = std::max(worst, coupling.scaledError(k, coupling.values()[k], assumed));
+    const double error = coupling.scaledError(k, coupling.values()[k], assumed);
+    e.worst = std::max(e.worst, error);
+    if (error > 0.0) e.factor = std::min(e.factor, std::pow(1.0 / error, roles[k].interpolated ? 0.5 : 1.0));
   }
-  return worst;
+  return e;
 }
 
 std::vector<std::size_t> allComponents(const System& system) {
@@ -148,7 +159,10 @@ void runAdaptive(Coupling& coupling, const CosimSettings& settings, const std::v
     int rejected = 0;
     if (replay != nullptr) {
       // The same calls as the run that logged the step, minus its rejected attempts.
-      for (int r = 0; r < (*replay)[index].rejected; ++r) states.restore();
+      for (int r = 0; r < (*replay)[index].rejected; ++r) {
+        states.restore();
+        coupling.restoreValues(before);
+      }
       rejected = (*replay)[index].rejected;
     }
     double h = replay != nullptr ? (*replay)[index].step : proposal;
@@ -159,7 +173,7 @@ void runAdaptive(Coupling& coupling, const CosimSettings& settings, const std::v
                     formatDouble(t + h) + ", the stop time is " + formatDouble(settings.stopTime));
       }
     }
-    double error = 0.0;
+    CouplingError error;
     bool last = false;
     for (;;) {
       last = replay != nullptr ? index + 1 == replay->size() : settings.stopTime - t <= std::min(1.01 * h, maxStep);
@@ -173,7 +187,7 @@ void runAdaptive(Coupling& coupling, const CosimSettings& settings, const std::v
       coupling.evaluate(next);
       if (replay != nullptr) break;
       error = couplingError(coupling, roles, before, slopes, h);
-      if (error <= 1.0) break;
+      if (error.worst <= 1.0) break;
       if (h <= minStep) {
         ++stats.forcedSteps;
         break;
@@ -183,7 +197,7 @@ void runAdaptive(Coupling& coupling, const CosimSettings& settings, const std::v
       ++stats.rollbacks;
       states.restore();
       coupling.restoreValues(before);
-      h = std::max(minStep, h * std::max(kFacMin, kSafety * std::sqrt(1.0 / error)));
+      h = std::max(minStep, h * std::max(kFacMin, kSafety * error.factor));
     }
     if (stepLog != nullptr) stepLog->push_back({t, h, rejected});
     history.hasPrevious = true;
@@ -195,7 +209,7 @@ void runAdaptive(Coupling& coupling, const CosimSettings& settings, const std::v
     stats.smallestStep = stats.steps == 1 ? h : std::min(stats.smallestStep, h);
     stats.largestStep = std::max(stats.largestStep, h);
     for (CosimObserver* o : observers) o->communicationPoint(t);
-    double factor = error == 0.0 ? kFacMax : std::clamp(kSafety * std::sqrt(1.0 / error), kFacMin, kFacMax);
+    double factor = std::isinf(error.factor) ? kFacMax : std::clamp(kSafety * error.factor, kFacMin, kFacMax);
     if (rejected > 0) factor = std::min(factor, 1.0);
     proposal = std::clamp(h * factor, minStep, maxStep);
   }

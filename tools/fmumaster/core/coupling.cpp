@@ -70,6 +70,12 @@ double Coupling::read(const Port& port) {
   });
 }
 
+void Coupling::restoreValues(const std::vector<double>& values) {
+  values_ = values;
+  const auto& connections = system_.connections();
+  for (std::size_t k = 0; k < connections.size(); ++k) write(connections[k].destination, values_[k]);
+}
+
 void Coupling::write(const Port& port, const double value) {
   Component& c = system_.component(port.component);
   const fmi2ValueReference vr[] = {port.variable->valueReference};
@@ -203,6 +209,13 @@ bool Coupling::stepUnit(const StepUnit& unit, const double time, const double st
     if (iteration >= settings_.maxLoopIterations) loopFailed(worstConnection, time, worst);
     states.restore();
     ++counters.rollbacks;
+    // The loop's inputs from outside again (an FMU state need not hold the inputs), then the
+    // loop's own from this iteration.
+    for (std::size_t k = 0; k < connections.size(); ++k) {
+      const std::size_t destination = connections[k].destination.component;
+      if (std::find(unit.components.begin(), unit.components.end(), destination) != unit.components.end())
+        write(connections[k].destination, values_[k]);
+    }
     for (std::size_t i = 0; i < next.size(); ++i) {
       const std::size_t k = unit.internalConnections[i];
       values_[k] = next[i];

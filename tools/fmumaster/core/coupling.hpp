@@ -49,7 +49,9 @@ class Coupling {
 
   // Connection values: factor * output + offset, as last set into the input.
   const std::vector<double>& values() const noexcept { return values_; }
-  void restoreValues(const std::vector<double>& values) { values_ = values; }
+  // After a rollback: the values, and every input set to them again (an FMU state need not
+  // hold the inputs that were set before it was taken).
+  void restoreValues(const std::vector<double>& values);
   double transformed(std::size_t connection);  // reads the output now
   // Error of a value against a reference, in units of the tolerance (<= 1: within it).
   double scaledError(std::size_t connection, double value, double reference) const;
