@@ -307,3 +307,32 @@ TEST_F(CosimNumerics, GaussSeidelOrderFollowsDirectFeedthrough) {
 
 }  // namespace
 }  // namespace fmumaster::test
+
+namespace fmumaster::test {
+namespace {
+
+TEST_F(CosimNumerics, AdaptiveRetriesADiscardedStepSmallerThenNamesTheFailure) {
+  // discardStep = true: FirstOrderTest's every fmi2DoStep returns fmi2Discard (its state
+  // before the step kept). The adaptive master rolls back and quarters the step each time,
+  // down to the minimum step, then fails saying so (a transient failure would pass).
+  const std::string binding =
+      "<ssd:ParameterBinding><ssd:ParameterValues><ssv:ParameterSet version=\"1.0\" name=\"set\"><ssv:Parameters>"
+      "<ssv:Parameter name=\"discardStep\"><ssv:Boolean value=\"true\"/></ssv:Parameter>"
+      "</ssv:Parameters></ssv:ParameterSet></ssd:ParameterValues></ssd:ParameterBinding>";
+  const std::string component =
+      "<ssd:Component name=\"A\" source=\"resources/FirstOrderTest.fmu\"><ssd:Connectors>" +
+      realConnector("u", "input") + realConnector("y", "output") +
+      "<ssd:Connector name=\"discardStep\" kind=\"input\"><ssc:Boolean/></ssd:Connector>"
+      "</ssd:Connectors><ssd:ParameterBindings>" + binding + "</ssd:ParameterBindings></ssd:Component>";
+  const fs::path file = write("discard.ssd", ssdDocument(component, ""));
+  const CliRun run = cosim({file.string(), "--algorithm", "adaptive", "--step", "0.01", "--min-step", "1e-4",
+                            "--stop-time", "1"});
+  EXPECT_EQ(run.code, kExitError);
+  // 0.01 -> 0.0025 -> 6.25e-4 -> 1.5625e-4 -> 1e-4 (the minimum): four rollbacks, then the error.
+  EXPECT_NE(run.err.find("fmi2Discard"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("rolled back and retried 4 times down to the minimum step 1e-04 s"), std::string::npos)
+      << run.err;
+}
+
+}  // namespace
+}  // namespace fmumaster::test

@@ -179,7 +179,27 @@ void runAdaptive(Coupling& coupling, const CosimSettings& settings, const std::v
       last = replay != nullptr ? index + 1 == replay->size() : settings.stopTime - t <= std::min(1.01 * h, maxStep);
       if (last && replay == nullptr) h = settings.stopTime - t;
       setInputDerivatives(coupling, roles, slopes);
-      if (!coupling.stepJacobi(t, h)) {
+      bool running = true;
+      try {
+        running = coupling.stepJacobi(t, h);
+      } catch (const ComponentError& e) {
+        // An FMU that could not complete the step (fmi2Discard, e.g. its integrator failed)
+        // keeps its state before the step: roll everyone back and try a quarter of the step,
+        // down to the minimum step. Not in a replay: it never logged such an attempt.
+        if (replay != nullptr || e.function() != "fmi2DoStep" || e.status() != fmi2Discard) throw;
+        if (h <= minStep) {
+          throw Error(std::string(e.what()) + " (rolled back and retried " + std::to_string(rejected) +
+                      " times down to the minimum step " + formatDouble(minStep) + " s)");
+        }
+        ++rejected;
+        ++stats.rejectedSteps;
+        ++stats.rollbacks;
+        states.restore();
+        coupling.restoreValues(before);
+        h = std::max(minStep, 0.25 * h);
+        continue;
+      }
+      if (!running) {
         stats.terminatedByFmu = true;
         return;
       }
