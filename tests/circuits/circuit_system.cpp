@@ -122,9 +122,10 @@ fs::path CircuitFolder::write(const std::string& file, const std::string& ssd) c
 }
 
 Trajectory cosimulate(const fs::path& file, const fmumaster::CosimSettings& settings,
-                      const std::vector<std::string>& ports) {
+                      const std::vector<std::string>& ports,
+                      const std::vector<std::pair<std::string, std::string>>& overrides) {
   const fmumaster::SystemFile sf = fmumaster::readSystemFile(file);
-  fmumaster::System system(sf.system, {});
+  fmumaster::System system(sf.system, overrides);
   EXPECT_TRUE(system.warnings().empty()) << system.warnings().front();
   const fmumaster::SystemGraph graph = fmumaster::analyseSystem(system);
   for (std::size_t i = 0; i < system.size(); ++i) {

@@ -66,8 +66,11 @@ class CircuitFolder {
   fmumaster::TempDir dir_;
 };
 
-// Opens the system, instantiates every component, runs it with `settings` and records `ports`.
+// Opens the system, instantiates every component, runs it with `settings` (parameters
+// overridden by `overrides`: "component.variable", value, as fmumaster cosim --parameter)
+// and records `ports`.
 Trajectory cosimulate(const fs::path& system, const fmumaster::CosimSettings& settings,
-                      const std::vector<std::string>& ports);
+                      const std::vector<std::string>& ports,
+                      const std::vector<std::pair<std::string, std::string>>& overrides = {});
 
 }  // namespace circuittest

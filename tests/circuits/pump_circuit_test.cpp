@@ -6,77 +6,41 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <map>
 #include <numbers>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "circuit_system.hpp"
 #include "core/cosim.hpp"
 #include "fluid/flow_laws.hpp"
 #include "fluid/fluid_properties.hpp"
-#include "core/ssp.hpp"
-#include "core/system.hpp"
-#include "core/system_graph.hpp"
-#include "core/system_recorder.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace fmumaster;
 
-// A circuit's recorded columns by name.
-struct Trace {
-  std::vector<double> time;
-  std::map<std::string, std::vector<double>> columns;
-  const std::vector<double>& operator[](const std::string& name) const { return columns.at(name); }
-  // Mean of a column over the rows with time in (from, to].
-  double mean(const std::string& name, double from, double to) const {
-    double sum = 0;
-    int n = 0;
-    for (std::size_t i = 0; i < time.size(); ++i)
-      if (time[i] > from && time[i] <= to) {
-        sum += columns.at(name)[i];
-        ++n;
-      }
-    return sum / n;
-  }
-};
-
-Trace run(const std::string& circuit, CosimAlgorithm algorithm, double stop, const std::vector<std::string>& outputs,
-          const std::vector<std::pair<std::string, std::string>>& overrides = {}) {
-  const SystemFile file = readSystemFile(fs::path(GP_CIRCUIT_DIR) / (circuit + ".ssp"));
-  System system(file.system, overrides);
-  const SystemGraph graph = analyseSystem(system);
-  for (std::size_t i = 0; i < system.size(); ++i) {
-    SlaveOptions o;
-    o.instanceName = system.component(i).name();
-    system.component(i).instantiate(std::move(o));
-  }
-  std::vector<Port> ports;
-  for (const std::string& name : outputs) ports.push_back(system.findPort(name));
-  std::ostringstream csv;
-  SystemRecorder recorder(csv, system, ports);
+// A shipped circuit run with the communication step of its annotation, and the mean of a
+// recorded column over the rows with time in (from, to].
+circuittest::Trajectory run(const std::string& circuit, CosimAlgorithm algorithm, double stop,
+                            const std::vector<std::string>& outputs,
+                            const std::vector<std::pair<std::string, std::string>>& overrides = {}) {
   CosimSettings settings;
   settings.algorithm = algorithm;
   settings.stopTime = stop;
   settings.stepSize = 1e-4;
-  runCosimulation(system, graph, settings, {&recorder});
-  Trace trace;
-  std::istringstream in(csv.str());
-  std::string line;
-  std::getline(in, line);  // header: time, then the outputs in order
-  while (std::getline(in, line)) {
-    std::istringstream row(line);
-    std::string cell;
-    std::getline(row, cell, ',');
-    trace.time.push_back(std::stod(cell));
-    for (const std::string& name : outputs) {
-      std::getline(row, cell, ',');
-      trace.columns[name].push_back(std::stod(cell));
+  return circuittest::cosimulate(fs::path(GP_CIRCUIT_DIR) / (circuit + ".ssp"), settings, outputs, overrides);
+}
+
+double mean(const circuittest::Trajectory& t, const std::string& name, double from, double to) {
+  double sum = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < t.time.size(); ++i)
+    if (t.time[i] > from && t.time[i] <= to) {
+      sum += t[name][i];
+      ++n;
     }
-  }
-  return trace;
+  return sum / n;
 }
 
 constexpr double kStep = 1e-4;
@@ -87,7 +51,7 @@ const std::vector<std::pair<std::string, std::string>> kIsothermal{{"pump.model.
 class ReliefValveCircuit : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    trace_ = new Trace(run("pump_relief_valve", CosimAlgorithm::jacobi, 0.25,
+    trace_ = new circuittest::Trajectory(run("pump_relief_valve", CosimAlgorithm::jacobi, 0.25,
                            {"hose.p", "hose.T", "hose.m", "tank.m_net", "pump.outlet.m_flow_step", "pump.inlet.m_flow_step",
                             "reliefValve.m_flow", "load.m_flow", "motor.shaft.speed", "pump.shaft.torque",
                             "reliefValve.pressureGain", "pump.performance.meanOutletMassFlow"},
@@ -97,14 +61,14 @@ class ReliefValveCircuit : public ::testing::Test {
     delete trace_;
     trace_ = nullptr;
   }
-  static const Trace& trace() { return *trace_; }
-  static inline Trace* trace_ = nullptr;
+  static const circuittest::Trajectory& trace() { return *trace_; }
+  static inline circuittest::Trajectory* trace_ = nullptr;
 };
 
 TEST_F(ReliefValveCircuit, SteadyPressureIsCrackingPressurePlusTheValveFlowOverItsGain) {
-  const Trace& t = trace();
-  const double p = t.mean("hose.p", 0.15, 0.25);
-  const double valveFlow = t.mean("reliefValve.m_flow", 0.15, 0.25);
+  const circuittest::Trajectory& t = trace();
+  const double p = mean(t, "hose.p", 0.15, 0.25);
+  const double valveFlow = mean(t, "reliefValve.m_flow", 0.15, 0.25);
   const double gain = t["reliefValve.pressureGain"].back();
   const double tank = 1e5, cracking = 100e5;
   ASSERT_GT(valveFlow, 0.01);  // the valve is open and carries a good share
@@ -114,33 +78,33 @@ TEST_F(ReliefValveCircuit, SteadyPressureIsCrackingPressurePlusTheValveFlowOverI
   std::printf("steady hose pressure %.3f bar: override %.3f bar, valve flow / gain %.3f bar; valve %.4f kg/s "
               "(%.1f %% of the pump's flow)\n",
               p * 1e-5, override * 1e-5, valveFlow / gain * 1e-5, valveFlow,
-              100.0 * valveFlow / t.mean("pump.outlet.m_flow_step", 0.15, 0.25));
+              100.0 * valveFlow / mean(t, "pump.outlet.m_flow_step", 0.15, 0.25));
   EXPECT_NEAR(override, valveFlow / gain, 0.05 * override)
       << "p " << p << " Pa, valve " << valveFlow << " kg/s, gain " << gain;
   // The load orifice passes its law at the mean hose pressure: C_d A sqrt(2 rho dp), with rho
   // and nu of the fluid library at the hose's state and the laminar regularisation of
   // fluid/flow_laws.hpp (its transition pressure is some 14 bar for this 0.75 mm orifice: it
   // takes 0.4 % off the turbulent law at 107 bar). The ripple of p averages out to 1e-5.
-  const double load = t.mean("load.m_flow", 0.15, 0.25);
+  const double load = mean(t, "load.m_flow", 0.15, 0.25);
   const double area = 0.25 * std::numbers::pi * 0.75e-3 * 0.75e-3;
   const gp::fluid::FluidModel fluid{gp::fluid::FluidParameters{}};
-  const gp::fluid::FluidState upstream = fluid.at(p, t.mean("hose.T", 0.15, 0.25));
+  const gp::fluid::FluidState upstream = fluid.at(p, mean(t, "hose.T", 0.15, 0.25));
   const double transition =
       gp::fluid::orificeTransitionPressure(0.75e-3, 0.7, upstream.density, upstream.kinematicViscosity, 1000.0);
   EXPECT_GT(transition, 5e5);
   EXPECT_NEAR(load / gp::fluid::orificeMassFlow(0.7, area, upstream.density, p, tank, transition), 1.0, 2e-3);
   // What the pump delivers leaves through the valve and the orifice.
-  EXPECT_NEAR(t.mean("pump.outlet.m_flow_step", 0.15, 0.25) / (valveFlow + load), 1.0, 5e-3);
+  EXPECT_NEAR(mean(t, "pump.outlet.m_flow_step", 0.15, 0.25) / (valveFlow + load), 1.0, 5e-3);
 }
 
 TEST_F(ReliefValveCircuit, NoMassIsMadeOrLostAtAnyConnectionOverWholeRevolutions) {
   // Jacobi: every receiver integrates over step k what its source delivered over step k-1
   // (the sources' step means), so the tank, the hose and the pump together hold the same
   // mass at every point once the mass in transit (one step of each pump flow) is counted.
-  const Trace& t = trace();
+  const circuittest::Trajectory& t = trace();
   const auto& out = t["pump.outlet.m_flow_step"];
   const auto& in = t["pump.inlet.m_flow_step"];
-  const double revolution = 2.0 * std::numbers::pi / t.mean("motor.shaft.speed", 0.1, 0.25);
+  const double revolution = 2.0 * std::numbers::pi / mean(t, "motor.shaft.speed", 0.1, 0.25);
   const std::size_t first = std::lround(0.1 / kStep);
   const std::size_t last = first + std::lround(4.0 * revolution / kStep);
   ASSERT_LT(last, t.time.size());
@@ -163,10 +127,10 @@ TEST_F(ReliefValveCircuit, NoMassIsMadeOrLostAtAnyConnectionOverWholeRevolutions
 TEST_F(ReliefValveCircuit, MotorSlipsAsKlossFormulaSaysUnderThePumpTorque) {
   // The motor of the circuit (2.2 kW, 4 poles, 60 Hz: w_s 188.5 rad/s, T_r 12.1 N.m at
   // s_r 0.033, breakdown 2.8 T_r) in steady state: 2 T_b s s_b / (s^2 + s_b^2) = T_load + b w.
-  const Trace& t = trace();
+  const circuittest::Trajectory& t = trace();
   const double ws = 188.49555921538757, tr = 12.1, sr = 0.033, k = 2.8, b = 0.0006;
   const double tb = k * tr, sb = sr * (k + std::sqrt(k * k - 1.0));
-  const double load = t.mean("pump.shaft.torque", 0.15, 0.25);
+  const double load = mean(t, "pump.shaft.torque", 0.15, 0.25);
   double lo = 0.0, hi = sb;  // bisection of the slip on the stable branch
   for (int i = 0; i < 200; ++i) {
     const double s = 0.5 * (lo + hi);
@@ -174,7 +138,7 @@ TEST_F(ReliefValveCircuit, MotorSlipsAsKlossFormulaSaysUnderThePumpTorque) {
     (net > 0.0 ? hi : lo) = s;
   }
   const double expected = ws * (1.0 - 0.5 * (lo + hi));
-  const double speed = t.mean("motor.shaft.speed", 0.15, 0.25);
+  const double speed = mean(t, "motor.shaft.speed", 0.15, 0.25);
   std::printf("motor %.2f rpm under %.3f N.m (Kloss: %.2f rpm; synchronous 1800)\n", speed * 30 / std::numbers::pi,
               load, expected * 30 / std::numbers::pi);
   EXPECT_GT(ws - speed, 1.0);  // a real drop, some rpm
@@ -182,21 +146,21 @@ TEST_F(ReliefValveCircuit, MotorSlipsAsKlossFormulaSaysUnderThePumpTorque) {
 }
 
 TEST(TlmCircuit, AgreesWithThePressureInputCircuitInMeanPressureAndFlow) {
-  const Trace pressure = run("pump_relief_valve", CosimAlgorithm::gaussSeidel, 0.2,
+  const circuittest::Trajectory pressure = run("pump_relief_valve", CosimAlgorithm::gaussSeidel, 0.2,
                              {"hose.p", "pump.outlet.m_flow_step", "reliefValve.m_flow"}, kIsothermal);
-  const Trace tlm = run("pump_tlm_line", CosimAlgorithm::jacobi, 0.2,
+  const circuittest::Trajectory tlm = run("pump_tlm_line", CosimAlgorithm::jacobi, 0.2,
                         {"valveBlock.p", "pump.outlet.m_flow_step", "reliefValve.m_flow", "pump.outlet.p"},
                         kIsothermal);
-  const double p1 = pressure.mean("hose.p", 0.1, 0.2), p2 = tlm.mean("valveBlock.p", 0.1, 0.2);
-  const double q1 = pressure.mean("pump.outlet.m_flow_step", 0.1, 0.2);
-  const double q2 = tlm.mean("pump.outlet.m_flow_step", 0.1, 0.2);
+  const double p1 = mean(pressure, "hose.p", 0.1, 0.2), p2 = mean(tlm, "valveBlock.p", 0.1, 0.2);
+  const double q1 = mean(pressure, "pump.outlet.m_flow_step", 0.1, 0.2);
+  const double q2 = mean(tlm, "pump.outlet.m_flow_step", 0.1, 0.2);
   std::printf("pressure-input circuit %.3f bar, %.5f kg/s; TLM circuit %.3f bar, %.5f kg/s\n", p1 * 1e-5, q1,
               p2 * 1e-5, q2);
   EXPECT_NEAR(p2 / p1, 1.0, 0.01) << p1 << " against " << p2 << " Pa";
   EXPECT_NEAR(q2 / q1, 1.0, 0.01) << q1 << " against " << q2 << " kg/s";
   // The line carries the pump's flow with its waves: the pump's port pressure differs from
   // the far end's by the ripple's reflections, not on the mean (lossless line).
-  EXPECT_NEAR(tlm.mean("pump.outlet.p", 0.1, 0.2) / p2, 1.0, 0.01);
+  EXPECT_NEAR(mean(tlm, "pump.outlet.p", 0.1, 0.2) / p2, 1.0, 0.01);
 }
 
 }  // namespace
