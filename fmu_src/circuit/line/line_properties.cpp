@@ -5,15 +5,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "circuit/require_positive.hpp"
+
 namespace gp::circuit {
-namespace {
-
-void requirePositive(double value, const char* name) {
-  if (!(value > 0.0) || !std::isfinite(value))
-    throw std::invalid_argument(std::string(name) + " = " + std::to_string(value) + " must be positive and finite");
-}
-
-}  // namespace
 
 LineProperties lineProperties(const LineParameters& p) {
   requirePositive(p.length, "length");

@@ -4,15 +4,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "circuit/require_positive.hpp"
+
 namespace gp::circuit {
-namespace {
-
-void requirePositive(double value, const char* name) {
-  if (!(value > 0.0) || !std::isfinite(value))
-    throw std::invalid_argument(std::string(name) + " = " + std::to_string(value) + " must be positive and finite");
-}
-
-}  // namespace
 
 InductionMotor::InductionMotor(const InductionMotorParameters& parameters) : p_(parameters) {
   requirePositive(p_.synchronousSpeed, "synchronousSpeed");
