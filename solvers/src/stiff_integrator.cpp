@@ -9,6 +9,7 @@
 #include <sundials/sundials_context.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -95,6 +96,7 @@ struct StiffIntegrator::Impl {
   ContextPtr context;
   VectorPtr y;
   VectorPtr q;
+  VectorPtr qShifted;  // scratch of setQuadratures
   VectorPtr absTol;
   MatrixPtr jacobian;
   DenseLuFactorisation factorisation;  // declared before linearSolver, which refers to it
@@ -230,6 +232,8 @@ StiffIntegrator::StiffIntegrator(std::size_t stateSize, std::size_t quadratureSi
     if (!s.q) throw IntegrationFailure("N_VNew_Serial failed");
     installVectorOperations(s.q.get());
     N_VConst(0.0, s.q.get());
+    s.qShifted.reset(N_VClone(s.q.get()));
+    if (!s.qShifted) throw IntegrationFailure("N_VClone failed");
   }
   s.cvode.reset(CVodeCreate(CV_BDF, ctx));
   if (!s.cvode) throw IntegrationFailure("CVodeCreate failed");
@@ -256,9 +260,21 @@ StiffIntegrator::StiffIntegrator(std::size_t stateSize, std::size_t quadratureSi
   if (s.options.maximumStep > 0) s.check(CVodeSetMaxStep(mem, s.options.maximumStep), "CVodeSetMaxStep");
   if (s.nq > 0) {
     s.check(CVodeQuadInit(mem, &Impl::quadratureRhs, s.q.get()), "CVodeQuadInit");
-    s.check(CVodeQuadSStolerances(mem, s.options.quadratureRelativeTolerance,
-                                  s.options.quadratureAbsoluteTolerance),
-            "CVodeQuadSStolerances");
+    if (s.options.quadratureAbsoluteTolerances.empty()) {
+      s.check(CVodeQuadSStolerances(mem, s.options.quadratureRelativeTolerance,
+                                    s.options.quadratureAbsoluteTolerance),
+              "CVodeQuadSStolerances");
+    } else {
+      if (s.options.quadratureAbsoluteTolerances.size() != s.nq)
+        throw std::invalid_argument("quadratureAbsoluteTolerances: one per quadrature");
+      const VectorPtr tolerances(N_VClone(s.q.get()));
+      if (!tolerances) throw IntegrationFailure("N_VClone failed");
+      std::copy(s.options.quadratureAbsoluteTolerances.begin(), s.options.quadratureAbsoluteTolerances.end(),
+                N_VGetArrayPointer(tolerances.get()));
+      // CVODES copies the tolerances into its own vector.
+      s.check(CVodeQuadSVtolerances(mem, s.options.quadratureRelativeTolerance, tolerances.get()),
+              "CVodeQuadSVtolerances");
+    }
     s.check(CVodeSetQuadErrCon(mem, SUNTRUE), "CVodeSetQuadErrCon");
   }
 }
@@ -284,6 +300,29 @@ void StiffIntegrator::restart(double t0, std::span<const double> y0, std::span<c
     s.check(CVodeQuadReInit(s.cvode.get(), s.q.get()), "CVodeQuadReInit");
   }
   s.t = t0;
+}
+
+void StiffIntegrator::setQuadratures(std::span<const double> q) {
+  Impl& s = *impl_;
+  if (q.size() != s.nq) throw std::invalid_argument("setQuadratures: wrong vector size");
+  if (s.nq == 0) return;
+  void* mem = s.cvode.get();
+  // CVODES' own time tn is time() after a restart or an exact stop, and may lie beyond it
+  // after an interpolating advanceTo (or a stop reached within rounding): its value at tn
+  // then moves by what the value at time() moves.
+  sunrealtype tn = s.t;
+  CVodeGetCurrentTime(mem, &tn);
+  double* now = N_VGetArrayPointer(s.q.get());  // the quadratures at time()
+  double* shifted = N_VGetArrayPointer(s.qShifted.get());
+  if (tn == s.t) {
+    std::copy(q.begin(), q.end(), shifted);
+  } else {
+    s.check(CVodeGetQuadDky(mem, tn, 0, s.qShifted.get()), "CVodeGetQuadDky");
+    for (std::size_t i = 0; i < s.nq; ++i) shifted[i] += q[i] - now[i];
+  }
+  // CVodeQuadReInit sets the value in the history (znQ[0]) and the quadratures' counters only.
+  s.check(CVodeQuadReInit(mem, s.qShifted.get()), "CVodeQuadReInit");
+  std::copy(q.begin(), q.end(), now);
 }
 
 bool StiffIntegrator::exactStopsByDefault() const { return impl_->options.exactStops; }

@@ -1,12 +1,16 @@
 # Tests of the circuit component FMUs (fmu_src/circuit): physics against closed forms and
 # conservation laws through the component models directly, and each FMU through the FMI C
-# API (dlopen of the built binary): state save/restore bitwise, NaN refused.
+# API (dlopen of the built binary): state save/restore bitwise, NaN refused; the step means
+# (m_flow_step) against fine integrations and across connections.
 add_executable(gp_circuit_tests
   orifice_test.cpp
   hydraulic_volume_test.cpp
   relief_valve_test.cpp
   check_valve_test.cpp
-  pressure_source_test.cpp)
+  pressure_source_test.cpp
+  step_quadrature_test.cpp
+  step_mean_test.cpp
+  step_mean_conservation_test.cpp)
 target_link_libraries(gp_circuit_tests PRIVATE gp_circuit_components GTest::gtest_main)
 gtest_discover_tests(gp_circuit_tests TEST_PREFIX "circuit." DISCOVERY_MODE PRE_TEST)
 

@@ -1,7 +1,8 @@
 // Every circuit FMU through the FMI 2.0 C API, its built binary loaded with dlopen as a
 // master would: a state taken mid-run and restored (in the same instance, and serialized
 // into a fresh one) continues bitwise identically, with input ramps and changing inputs;
-// a NaN input is refused with fmi2Error naming it; output derivatives are served.
+// a NaN input is refused with fmi2Error naming it; output derivatives are served. The
+// traces hold the step means (m_flow_step) too.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,6 +16,7 @@
 #include "circuit/components/orifice.hpp"
 #include "circuit/components/pressure_source.hpp"
 #include "circuit/components/relief_valve.hpp"
+#include "circuit/runtime/circuit_variables.hpp"
 #include "fixture_fmu.hpp"
 #include "fmi2Functions.h"
 
@@ -109,6 +111,7 @@ class CircuitFmu : public ::testing::TestWithParam<Scenario> {
       EXPECT_EQ(fmu.get<fmi2DoStepTYPE>("fmi2DoStep")(c, t, scenario.step, fmi2True), fmi2OK) << log.all();
       t += scenario.step;
       for (const std::string& name : type.outputs) trace.push_back(get(c, name));
+      for (const std::string& name : type.stepMeans) trace.push_back(get(c, stepMeanName(name)));
     }
     return trace;
   }

@@ -55,3 +55,40 @@ TEST(StiffIntegrator, RightHandSideFailureIsReportedNotFatal) {
   integrator.advanceTo(0.25);
   EXPECT_NEAR(integrator.state()[0], 0.25, 1e-6);
 }
+
+// setQuadratures: integrals over [1, 2] and [2, 3] from zero without a restart, beside one
+// that runs on (shifted by nothing), with exact stops and past them (CVODES' own time beyond
+// the output time: the branch that shifts the history's value). y' = -y, q' = (y, y).
+TEST(StiffIntegrator, QuadraturesSetToZeroMidwayIntegrateFromThere) {
+  for (const bool exact : {true, false}) {
+    IntegratorOptions o;
+    o.relativeTolerance = 1e-10;
+    o.absoluteTolerances = {1e-14};
+    o.quadratureRelativeTolerance = 1e-10;
+    o.quadratureAbsoluteTolerances = {1e-14, 1e-14};
+    o.exactStops = exact;
+    StiffIntegrator integrator(1, 2, [](double, auto y, auto ydot, auto q) {
+      if (!ydot.empty()) ydot[0] = -y[0];
+      if (!q.empty()) q[0] = q[1] = y[0];
+    }, o);
+    const std::vector<double> y0{1.0}, q0{0.0, 0.0};
+    integrator.restart(0.0, y0, q0);
+    long restarts = integrator.statistics().restarts;
+    for (const double t : {1.0, 2.0, 3.0}) {
+      integrator.advanceTo(t);
+      EXPECT_NEAR(integrator.state()[0] / std::exp(-t), 1.0, 1e-8) << t << " exact " << exact;
+      EXPECT_NEAR(integrator.quadratures()[1] / (1.0 - std::exp(-t)), 1.0, 1e-8) << t;
+      if (t > 1.0) EXPECT_NEAR(integrator.quadratures()[0] / (std::exp(1.0 - t) - std::exp(-t)), 1.0, 1e-8) << t;
+      const std::vector<double> q{0.0, integrator.quadratures()[1]};
+      integrator.setQuadratures(q);
+      EXPECT_EQ(integrator.quadratures()[0], 0.0);
+    }
+    EXPECT_EQ(integrator.statistics().restarts, restarts);  // the history was kept
+  }
+}
+
+TEST(StiffIntegrator, RefusesQuadratureTolerancesOfTheWrongCount) {
+  IntegratorOptions o;
+  o.quadratureAbsoluteTolerances = {1e-12};
+  EXPECT_THROW(StiffIntegrator(1, 2, [](double, auto, auto, auto) {}, o), std::invalid_argument);
+}

@@ -65,6 +65,7 @@ ComponentType checkValveType() {
   info.assignValueReferences();
   type.inputs = twoPortInputNames();
   type.outputs = {"m_flow", "V_flow", "opening"};
+  type.stepMeans = {"m_flow"};
   type.build = [](const ParameterReader& p) { return std::make_unique<CheckValveComponent>(p); };
   return type;
 }

@@ -42,6 +42,7 @@ ComponentType orificeType() {
   info.assignValueReferences();
   type.inputs = twoPortInputNames();
   type.outputs = {"m_flow", "V_flow"};
+  type.stepMeans = {"m_flow"};
   type.calculatedParameters = {"area"};
   type.build = [](const ParameterReader& p) { return std::make_unique<OrificeComponent>(p); };
   return type;

@@ -110,9 +110,12 @@ void ReliefValveComponent::calculatedParameters(Out values) const {
 solvers::IntegratorOptions ReliefValveComponent::integratorOptions() const {
   solvers::IntegratorOptions o;
   o.relativeTolerance = 1e-7;
-  // 1 nm and the speed of 1 nm at the natural frequency (or 1 um/s for a slow poppet).
+  // 1 pm and the speed of 1 pm at the natural frequency (or 1 nm/s for a slow poppet): the
+  // flow grows by C_d pi d sin(alpha) sqrt(2 rho dp) = 450 kg/s per m of stroke at 100 bar,
+  // so the nearly seated valve's flow and the mass it passes over a step (m_flow_step) are
+  // right to 1e-7 from the lift-off on (with 1 nm: 1e-4 in the first 0.1 ms after cracking).
   const double omega = std::sqrt(poppet_.springStiffness / poppet_.mass);
-  o.absoluteTolerances = {1e-9, std::min(1e-9 * omega, 1e-6)};
+  o.absoluteTolerances = {1e-12, std::min(1e-12 * omega, 1e-9)};
   return o;
 }
 
@@ -160,6 +163,7 @@ ComponentType reliefValveType() {
   info.assignValueReferences();
   type.inputs = twoPortInputNames();
   type.outputs = {"m_flow", "V_flow", "stroke", "velocity"};
+  type.stepMeans = {"m_flow"};
   type.calculatedParameters = {"pressureGain", "naturalFrequency"};
   type.build = [](const ParameterReader& p) { return std::make_unique<ReliefValveComponent>(p); };
   return type;

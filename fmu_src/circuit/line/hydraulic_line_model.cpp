@@ -31,6 +31,7 @@ HydraulicLineModel::HydraulicLineModel(const fmi2::ModelContext&) : info_(hydrau
   pA_ = vrOf(info_, "a.p");
   cB_ = vrOf(info_, "b.c");
   massFlowB_ = vrOf(info_, "b.m_flow");
+  massFlowBStep_ = vrOf(info_, "b.m_flow_step");
   mass_ = vrOf(info_, "m");
   waveSpeed_ = vrOf(info_, "waveSpeed");
   zc_ = vrOf(info_, "Zc");
@@ -67,11 +68,13 @@ void HydraulicLineModel::calculateParameters(ValueStore& values) {
   // Initialization mode: the line as it will start, built for the occasion.
   const std::unique_ptr<TransmissionLine> line = build(values, 0.0);
   writeOutputs(values, *line, inputs(values));
+  values.reals[massFlowBStep_] = values.reals[massFlowB_];  // before the first step: the instantaneous flow
 }
 
 void HydraulicLineModel::exitInitialization(ValueStore& values, double startTime) {
   line_ = build(values, startTime);
   writeOutputs(values, *line_, inputs(values));
+  values.reals[massFlowBStep_] = values.reals[massFlowB_];
 }
 
 void HydraulicLineModel::updateOutputs(ValueStore& values) {
@@ -83,11 +86,13 @@ void HydraulicLineModel::doStep(ValueStore& values, const fmi2::InputDerivatives
   if (!line_) throw ModelError("HydraulicLine is not initialized");
   const LineInputs u = inputs(values);
   const LineInputs rates{derivatives[massFlowA_], derivatives[pressureB_]};
+  StepMasses masses;
   try {
-    line_->advance(currentTime, stepSize, u, rates);
+    masses = line_->advance(currentTime, stepSize, u, rates);
   } catch (const std::invalid_argument& e) {
     throw ModelError(e.what());
   }
+  values.reals[massFlowBStep_] = -masses.intoB / stepSize;
   // The outputs at the step's end, with the inputs at the end of their ramps (the layer's).
   writeOutputs(values, *line_,
                {u.massFlowA + rates.massFlowA * stepSize, u.pressureB + rates.pressureB * stepSize});
@@ -104,6 +109,7 @@ void HydraulicLineModel::outputDerivatives(const ValueStore& values, const fmi2:
   out[pA_] = dc.a + Zc * derivatives[massFlowA_];
   out[cB_] = dc.b;
   out[massFlowB_] = (dc.b - derivatives[pressureB_]) / Zc;
+  out[massFlowBStep_] = 0.0;  // piecewise constant: it moves at steps only
   out[mass_] = u.massFlowA + line_->massFlowIntoLineB(u.pressureB);
 }
 

@@ -5,7 +5,11 @@
 // - doStep: the line advanced by the step (refused when longer than the delay);
 // - outputDerivatives: the characteristics' rates from the history (exact: what the line
 //   will do over the next step is known from it), the port relations' inputs from their ramps;
-// - FMU state: the line's time, characteristics, mass gained and history, bitwise.
+// - b.m_flow_step: the mass delivered at b over the last step / h (the line's own integral,
+//   so m changes by the integral of a.m_flow minus h b.m_flow_step), written by doStep only
+//   (b.m_flow before the first step), output derivative 0;
+// - FMU state: the line's time, characteristics, mass gained and history, bitwise (the
+//   step mean is a value of the store, which the layer saves).
 #pragma once
 
 #include <memory>
@@ -37,7 +41,7 @@ class HydraulicLineModel final : public fmi2::Model {
   md::ModelInfo info_;
   // Real value references.
   unsigned massFlowA_ = 0, pressureB_ = 0;
-  unsigned cA_ = 0, zcA_ = 0, pA_ = 0, cB_ = 0, massFlowB_ = 0, mass_ = 0;
+  unsigned cA_ = 0, zcA_ = 0, pA_ = 0, cB_ = 0, massFlowB_ = 0, massFlowBStep_ = 0, mass_ = 0;
   unsigned waveSpeed_ = 0, zc_ = 0, delay_ = 0;
   std::unique_ptr<TransmissionLine> line_;
 };

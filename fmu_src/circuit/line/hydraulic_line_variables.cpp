@@ -45,8 +45,11 @@ md::ModelInfo hydraulicLineInfo() {
   vars.push_back(realOutput("a.Zc", "Pa.s/kg", "", {}, "Characteristic impedance at end a for mass flows (= Zc)"));
   vars.push_back(realOutput("a.p", "Pa", "bar", {"a.m_flow"}, "Pressure at end a, a.c + a.Zc a.m_flow"));
   vars.push_back(realOutput("b.c", "Pa", "bar", {}, "Characteristic at end b"));
-  vars.push_back(realOutput("b.m_flow", "kg/s", "", {"b.p"},
-                            "Mass flow OUT of the line at end b into the node, (b.c - b.p) / Zc"));
+  const md::Variable massFlowB = realOutput("b.m_flow", "kg/s", "", {"b.p"},
+                                            "Mass flow OUT of the line at end b into the node, (b.c - b.p) / Zc");
+  vars.push_back(massFlowB);
+  // The mass delivered into the node over the step / h (what storedMass() lost there).
+  vars.push_back(stepMeanOutput(massFlowB));
   vars.push_back(realOutput("m", "kg", "", {},
                             "Fluid mass in the line: A L rho (linearised about the reference state) plus the "
                             "integral of the flows in"));

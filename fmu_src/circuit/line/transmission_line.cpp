@@ -51,7 +51,7 @@ WaveSample TransmissionLine::sampleNow(const LineInputs& u) const {
   return {time_, 2.0 * pressureA(u.massFlowA) - c_.a, 2.0 * u.pressureB - c_.b};
 }
 
-void TransmissionLine::advance(double from, double h, const LineInputs& u, const LineInputs& rates) {
+StepMasses TransmissionLine::advance(double from, double h, const LineInputs& u, const LineInputs& rates) {
   const double T = properties_.delay;
   if (!(h > 0.0) || !std::isfinite(h))
     throw std::invalid_argument("communication step " + text(h) + " s must be positive");
@@ -88,6 +88,7 @@ void TransmissionLine::advance(double from, double h, const LineInputs& u, const
   massGain_ += inflowA + inflowB;
   c_ = next;
   time_ = end;
+  return {inflowA, inflowB};
 }
 
 LineCharacteristics TransmissionLine::characteristicRates(const LineInputs& u) const {

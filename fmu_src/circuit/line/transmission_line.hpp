@@ -41,6 +41,13 @@ struct LineInputs {
   double pressureB = 0.0;  // Pa
 };
 
+// The masses that entered the line over a step (kg): at a (the integral of a.m_flow) and at
+// b (the integral of the flow into the line there, -(mass delivered to the node)).
+struct StepMasses {
+  double intoA = 0.0;
+  double intoB = 0.0;
+};
+
 struct LineCharacteristics {
   double a = 0.0;  // Pa, c_a (or its rate, Pa/s)
   double b = 0.0;  // Pa, c_b
@@ -62,8 +69,9 @@ class TransmissionLine {
 
   // Advances from `from` (the caller's clock: time() up to rounding) to from + h
   // (0 < h <= delay, std::invalid_argument otherwise, nothing changed) with the inputs at
-  // `from` ramped over the step at `rates`.
-  void advance(double from, double h, const LineInputs& inputs, const LineInputs& rates);
+  // `from` ramped over the step at `rates`; returns the masses that entered at each end over
+  // the step (their sum is what storedMass() gained).
+  StepMasses advance(double from, double h, const LineInputs& inputs, const LineInputs& rates);
   // d/dt of the characteristics at time() along the line's own trajectory (the present
   // inputs complete the history's last segment where the delay reaches it).
   LineCharacteristics characteristicRates(const LineInputs& inputs) const;

@@ -13,6 +13,15 @@
 // also inside the right-hand side, where they are seen at the time of the evaluation. A
 // component of input integrals only needs no integrator at all.
 //
+// Step means: the outputs ComponentType::stepMeans names (flows that a circuit connects into
+// a volume or a tank) are also reported as their mean over each communication step, the
+// output "<name>_step" = (mass passed in [t_k - h, t_k]) / h. The runtime integrates them:
+// as CVODES quadratures of y beside the states (error-controlled with the quadrature
+// tolerances of integratorOptions()), or, without ODE states, by adaptive Gauss-Kronrod
+// over the ramped inputs (step_quadrature.hpp). Inside a step the runtime knows the states
+// and the input integrals but not the quadratures q: an output with a step mean must not
+// depend on q (the runtime passes NaN for them there and refuses a non-finite result).
+//
 // u are the Real inputs and y the Real outputs, each in the order ComponentType lists them;
 // the component is built once per parameter set (its constructor reads and validates the
 // parameters) and is immutable afterwards, so every evaluation is a pure function.
@@ -64,6 +73,9 @@ struct ComponentType {
   std::vector<std::string> inputs;                // every Real input, in the order of u
   std::vector<std::string> outputs;               // every Real output, in the order of y
   std::vector<std::string> calculatedParameters;  // every calculated parameter
+  // Outputs (of `outputs`) reported also as their step mean "<name>_step", a row of the table
+  // made by stepMeanOutput() (circuit_variables.hpp); the runtime does the rest.
+  std::vector<std::string> stepMeans;
   // Reads and validates the parameters (fmi2::ModelError naming the variable otherwise).
   std::function<std::unique_ptr<CircuitComponent>(const ParameterReader&)> build;
 };

@@ -51,12 +51,26 @@ std::vector<md::Variable> twoPortInputs() {
 
 std::vector<std::string> twoPortInputNames() { return {"inlet.p", "outlet.p", "inlet.T", "outlet.T"}; }
 
+std::string stepMeanName(const std::string& flow) { return flow + kStepMeanSuffix; }
+
+md::Variable stepMeanOutput(const md::Variable& flow) {
+  md::Variable v = models::realOutput(stepMeanName(flow.name), flow.unit, flow.displayUnit, {},
+                                      "Mean of " + flow.name +
+                                          " over the last completed communication step (mass passed / step; "
+                                          "the instantaneous value before the first step)");
+  v.variability = md::Variability::discrete;
+  return v;
+}
+
 std::vector<md::Variable> twoPortOutputs() {
   const std::vector<std::string> all = twoPortInputNames();
+  const md::Variable massFlow =
+      models::realOutput("m_flow", "kg/s", "", all, "Mass flow rate, positive from inlet to outlet");
   return {
-      models::realOutput("m_flow", "kg/s", "", all, "Mass flow rate, positive from inlet to outlet"),
+      massFlow,
       models::realOutput("V_flow", "m3/s", "L/min", all,
                          "Volume flow rate at the upstream side's density, positive from inlet to outlet"),
+      stepMeanOutput(massFlow),
   };
 }
 

@@ -28,10 +28,22 @@ void appendFluidParameters(std::vector<md::Variable>& variables);
 // The fluid of the fluid.* parameters (ModelError when they give no valid fluid).
 fluid::FluidModel fluidModel(const ParameterReader& parameters);
 
+// The step mean of the output `flow` (a row of the table): "<flow>_step", the mean of the
+// flow over the last completed communication step, (mass passed in [t_k - h, t_k]) / h, so
+// that a receiving node integrating it held over the step gets exactly the mass the
+// component passed. variability discrete (piecewise constant between communication points:
+// a master neither extrapolates it nor puts it in an error estimate), no direct feedthrough
+// (fixed when the step completes; inputs set afterwards act on the next step), initial
+// calculated (the instantaneous flow until the first step), unit and display unit of `flow`.
+inline constexpr const char* kStepMeanSuffix = "_step";
+std::string stepMeanName(const std::string& flow);
+md::Variable stepMeanOutput(const md::Variable& flow);
+
 // inlet.p, outlet.p, inlet.T, outlet.T: the inputs of a two-port element, in this order.
 std::vector<md::Variable> twoPortInputs();
 std::vector<std::string> twoPortInputNames();
-// m_flow (inlet to outlet) and V_flow (at the upstream density), direct feedthrough of the four inputs.
+// m_flow (inlet to outlet) and V_flow (at the upstream density), direct feedthrough of the
+// four inputs, and m_flow_step, the step mean of m_flow (ComponentType::stepMeans = {"m_flow"}).
 std::vector<md::Variable> twoPortOutputs();
 
 // The ports of a capacitive node (HydraulicVolume, PressureSource): inflow[1..4].m_flow

@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
 #include <utility>
 
+#include "circuit/runtime/circuit_variables.hpp"
+#include "circuit/runtime/step_quadrature.hpp"
 #include "model_description/xml_writer.hpp"
 
 namespace gp::circuit {
@@ -18,6 +21,12 @@ using fmi2::ValueStore;
 
 // 1: time, states, quadratures, last inputs, last input rates.
 constexpr std::uint32_t kModelStateVersion = 1;
+
+// The step masses' tolerances: 1e-10 of the mass passed over the step plus 1e-15 kg (the
+// seated relief valve's leakage passes 1e-9 kg in 0.1 ms). CVODES shares the relative one
+// with the component's own quadratures (tightened to it, never loosened).
+constexpr double kStepMassRelativeTolerance = 1e-10;
+constexpr double kStepMassAbsoluteTolerance = 1e-15;  // kg
 
 bool anyNonzero(std::span<const double> v) {
   return std::any_of(v.begin(), v.end(), [](double x) { return x != 0.0; });
@@ -50,8 +59,24 @@ std::vector<unsigned> referencesOf(const md::ModelInfo& info, const std::vector<
 
 ComponentModel::ComponentModel(fmi2::ModelContext context, ComponentType type)
     : context_(std::move(context)), type_(std::move(type)) {
+  const std::string& id = type_.info.modelIdentifier;
   inputVrs_ = referencesOf(type_.info, type_.inputs, md::Causality::input, "input");
-  outputVrs_ = referencesOf(type_.info, type_.outputs, md::Causality::output, "output");
+  // The outputs, then the step means: together every output of the table.
+  std::vector<std::string> outputs = type_.outputs;
+  for (const std::string& name : type_.stepMeans) {
+    const auto it = std::find(type_.outputs.begin(), type_.outputs.end(), name);
+    if (it == type_.outputs.end()) throw std::logic_error(id + ": a step mean of '" + name + "', which is no output");
+    stepOutputs_.push_back(static_cast<std::size_t>(it - type_.outputs.begin()));
+    const std::string mean = stepMeanName(name);
+    const md::Variable& v = type_.info.variables.at(type_.info.indexOf(mean).value_or(0));
+    if (v.name != mean || v.variability != md::Variability::discrete || !v.dependsOn.empty())
+      throw std::logic_error(id + ": '" + mean + "' must be a discrete output without dependencies (stepMeanOutput)");
+    outputs.push_back(mean);
+  }
+  const std::vector<unsigned> all = referencesOf(type_.info, outputs, md::Causality::output, "output");
+  outputVrs_.assign(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(type_.outputs.size()));
+  stepVrs_.assign(all.begin() + static_cast<std::ptrdiff_t>(type_.outputs.size()), all.end());
+  scratchOutputs_.resize(outputVrs_.size());
   calculatedVrs_ =
       referencesOf(type_.info, type_.calculatedParameters, md::Causality::calculatedParameter, "calculated parameter");
   scratchInputs_.resize(inputVrs_.size());
@@ -94,16 +119,21 @@ void ComponentModel::adopt(std::unique_ptr<CircuitComponent> component) {
   odeCount_ = n - component_->inputIntegralCount();
   scratchState_.assign(n, 0.0);
   scratchRates_.assign(n, 0.0);
+  // Inside a step the quadratures are unknown: NaN shows a step mean that reads them.
+  scratchQuadratures_.assign(component_->quadratureCount(), std::numeric_limits<double>::quiet_NaN());
   if (odeCount_ == 0) return;
-  solvers::RightHandSide rhs = [this](double t, std::span<const double> y, std::span<double> ydot,
-                                      std::span<double> qdot) {
+  const std::size_t own = component_->quadratureCount();
+  solvers::RightHandSide rhs = [this, own](double t, std::span<const double> y, std::span<double> ydot,
+                                           std::span<double> qdot) {
     rampedInputs(t, scratchInputs_);
     fullState(t, y, scratchState_);
     if (!ydot.empty()) {
       component_->rates(t, scratchState_, scratchInputs_, scratchRates_);
       std::copy_n(scratchRates_.begin(), odeCount_, ydot.begin());
     }
-    if (!qdot.empty()) component_->quadratureRates(t, scratchState_, scratchInputs_, qdot);
+    if (qdot.empty()) return;
+    if (own > 0) component_->quadratureRates(t, scratchState_, scratchInputs_, qdot.first(own));
+    if (!stepVrs_.empty()) stepMeanRates(t, scratchState_, scratchInputs_, qdot.subspan(own));
   };
   solvers::JacobianFunction jacobian;
   if (component_->hasJacobian())
@@ -112,8 +142,47 @@ void ComponentModel::adopt(std::unique_ptr<CircuitComponent> component) {
       fullState(t, y, scratchState_);
       component_->jacobian(t, scratchState_, scratchInputs_, J);
     };
-  integrator_ = std::make_unique<solvers::StiffIntegrator>(odeCount_, component_->quadratureCount(), std::move(rhs),
-                                                           component_->integratorOptions(), std::move(jacobian));
+  solvers::IntegratorOptions options = component_->integratorOptions();
+  if (!stepVrs_.empty()) {
+    options.quadratureRelativeTolerance = std::min(options.quadratureRelativeTolerance, kStepMassRelativeTolerance);
+    std::vector<double> absolute = options.quadratureAbsoluteTolerances;
+    if (absolute.empty()) absolute.assign(own, options.quadratureAbsoluteTolerance);
+    absolute.resize(own + stepVrs_.size(), kStepMassAbsoluteTolerance);
+    options.quadratureAbsoluteTolerances = std::move(absolute);
+  }
+  integrator_ = std::make_unique<solvers::StiffIntegrator>(odeCount_, own + stepVrs_.size(), std::move(rhs),
+                                                           std::move(options), std::move(jacobian));
+}
+
+void ComponentModel::stepMeanRates(double t, std::span<const double> full, std::span<const double> u,
+                                   std::span<double> out) const {
+  component_->outputs(t, full, scratchQuadratures_, u, scratchOutputs_);
+  for (std::size_t k = 0; k < stepOutputs_.size(); ++k) {
+    const double y = scratchOutputs_[stepOutputs_[k]];
+    if (!std::isfinite(y))
+      throw std::runtime_error("'" + type_.outputs[stepOutputs_[k]] + "' is not finite at t = " + md::formatReal(t) +
+                               " s within the step (its step mean must depend on the states and inputs only)");
+    out[k] = y;
+  }
+}
+
+std::vector<double> ComponentModel::integratorQuadratures() const {
+  std::vector<double> q = q_;
+  q.resize(q_.size() + stepVrs_.size(), 0.0);
+  return q;
+}
+
+std::vector<double> ComponentModel::staticStepMasses(double h) const {
+  std::vector<double> u(rampStart_.size()), full(x_.size());
+  const StepIntegrand flows = [&](double s, std::span<double> out) {
+    const double t = rampTime_ + s;
+    rampedInputs(t, u);
+    fullState(t, {}, full);
+    stepMeanRates(t, full, u, out);
+  };
+  // The estimate |K15 - G7| is far above the error of K15: these bounds hold with a margin.
+  return integrateOverStep(flows, stepVrs_.size(), h,
+                           StepQuadratureOptions{kStepMassRelativeTolerance, kStepMassAbsoluteTolerance, 256});
 }
 
 // The ODE states y at time t within the step under way, followed by the input integrals at t:
@@ -155,11 +224,20 @@ std::vector<double> ComponentModel::readRates(const fmi2::InputDerivatives& deri
   return du;
 }
 
-void ComponentModel::writeOutputs(ValueStore& values, std::span<const double> x, std::span<const double> q,
-                                  std::span<const double> u) const {
+std::vector<double> ComponentModel::writeOutputs(ValueStore& values, std::span<const double> x,
+                                                 std::span<const double> q, std::span<const double> u) const {
   std::vector<double> y(outputVrs_.size());
   component_->outputs(time_, x, q, u, y);
   for (std::size_t i = 0; i < y.size(); ++i) values.reals[outputVrs_[i]] = y[i];
+  return y;
+}
+
+void ComponentModel::writeStepMeans(ValueStore& values, std::span<const double> y) const {
+  for (std::size_t k = 0; k < stepVrs_.size(); ++k) values.reals[stepVrs_[k]] = y[stepOutputs_[k]];
+}
+
+void ComponentModel::writeStepMeans(ValueStore& values, std::span<const double> mass, double h) const {
+  for (std::size_t k = 0; k < stepVrs_.size(); ++k) values.reals[stepVrs_[k]] = mass[k] / h;
 }
 
 void ComponentModel::writeCalculatedParameters(ValueStore& values, const CircuitComponent& component) const {
@@ -178,6 +256,7 @@ void ComponentModel::calculateParameters(ValueStore& values) {
   c->initialState(u, x);
   c->outputs(time_, x, q, u, y);
   for (std::size_t i = 0; i < y.size(); ++i) values.reals[outputVrs_[i]] = y[i];
+  writeStepMeans(values, y);  // before the first step: the instantaneous flows
 }
 
 void ComponentModel::exitInitialization(ValueStore& values, double startTime) {
@@ -195,14 +274,14 @@ void ComponentModel::exitInitialization(ValueStore& values, double startTime) {
     if (!std::isfinite(x_[k]))
       throw ModelError(type_.info.modelIdentifier + ": the initial state " + std::to_string(k) +
                        " is not finite for these parameters and inputs");
-  if (integrator_) integrator_->restart(time_, odeState(), q_);
+  if (integrator_) integrator_->restart(time_, odeState(), integratorQuadratures());
   writeCalculatedParameters(values, *component_);
-  writeOutputs(values, x_, q_, lastInputs_);
+  writeStepMeans(values, writeOutputs(values, x_, q_, lastInputs_));
 }
 
 void ComponentModel::updateOutputs(ValueStore& values) {
   if (!component_) return;
-  writeOutputs(values, x_, q_, readInputs(values));
+  writeOutputs(values, x_, q_, readInputs(values));  // the step means stay: they are the last step's
 }
 
 void ComponentModel::doStep(ValueStore& values, const fmi2::InputDerivatives& derivatives, double currentTime,
@@ -214,21 +293,31 @@ void ComponentModel::doStep(ValueStore& values, const fmi2::InputDerivatives& de
   rampStart_ = u;
   rampRate_ = du;
   rampTime_ = currentTime;
+  std::vector<double> stepMasses;
   if (integrator_) {
     // Held inputs that changed jump, ramped ones have a kink at every step boundary: both
     // are discontinuities of the right-hand side, where CVODES' history is no use.
     const bool restart = u != lastInputs_ || anyNonzero(du) || anyNonzero(lastRates_);
-    if (restart) integrator_->restart(currentTime, odeState(), q_);
+    const std::vector<double> q0 = integratorQuadratures();  // the step masses from 0
+    if (restart) {
+      integrator_->restart(currentTime, odeState(), q0);
+    } else if (!stepVrs_.empty()) {
+      integrator_->setQuadratures(q0);
+    }
     try {
       integrator_->advanceTo(end);
     } catch (const solvers::IntegrationFailure& e) {
-      integrator_->restart(time_, odeState(), q_);  // back to the state before the step
+      integrator_->restart(time_, odeState(), q0);  // back to the state before the step
       throw fmi2::StepDiscarded("the integrator could not complete the step from t = " +
                                 md::formatReal(currentTime) + " s by " + md::formatReal(stepSize) +
                                 " s (state before the step kept): " + e.what());
     }
     const std::span<const double> q = integrator_->quadratures();
-    q_.assign(q.begin(), q.end());
+    const auto own = static_cast<std::ptrdiff_t>(q_.size());
+    q_.assign(q.begin(), q.begin() + own);
+    stepMasses.assign(q.begin() + own, q.end());
+  } else if (!stepVrs_.empty()) {
+    stepMasses = staticStepMasses(stepSize);  // before x_ moves: the ramp starts from it
   }
   // The input integrals at the end (from x_ at the start), then the ODE states.
   std::vector<double> next(x_.size());
@@ -240,6 +329,7 @@ void ComponentModel::doStep(ValueStore& values, const fmi2::InputDerivatives& de
   std::vector<double> uEnd(u.size());
   for (std::size_t i = 0; i < u.size(); ++i) uEnd[i] = u[i] + du[i] * stepSize;  // as the layer's endRamps
   writeOutputs(values, x_, q_, uEnd);
+  writeStepMeans(values, stepMasses, stepSize);
 }
 
 void ComponentModel::outputDerivatives(const ValueStore& values, const fmi2::InputDerivatives& derivatives,
@@ -272,6 +362,7 @@ void ComponentModel::outputDerivatives(const ValueStore& values, const fmi2::Inp
     component_->outputs(time_ + dt, xs, qs, us, sign > 0 ? yPlus : yMinus);
   }
   for (std::size_t i = 0; i < outputVrs_.size(); ++i) out[outputVrs_[i]] = (yPlus[i] - yMinus[i]) / (2.0 * eps);
+  for (const unsigned vr : stepVrs_) out[vr] = 0.0;  // piecewise constant: they move at steps only
 }
 
 void ComponentModel::saveState(fmi2::StateWriter& out) {
@@ -284,7 +375,7 @@ void ComponentModel::saveState(fmi2::StateWriter& out) {
   out.f64s(lastRates_);
   // CVODES' history cannot be written: drop it here, so that this instance continues exactly
   // as one restored from the state will.
-  if (integrator_) integrator_->restart(time_, odeState(), q_);
+  if (integrator_) integrator_->restart(time_, odeState(), integratorQuadratures());
 }
 
 void ComponentModel::loadState(fmi2::StateReader& in, const ValueStore& values, double) {
@@ -313,7 +404,7 @@ void ComponentModel::loadState(fmi2::StateReader& in, const ValueStore& values, 
   q_ = std::move(q);
   lastInputs_ = std::move(lastInputs);
   lastRates_ = std::move(lastRates);
-  if (integrator_) integrator_->restart(time_, odeState(), q_);
+  if (integrator_) integrator_->restart(time_, odeState(), integratorQuadratures());
 }
 
 }  // namespace gp::circuit

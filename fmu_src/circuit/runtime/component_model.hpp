@@ -11,9 +11,16 @@
 //   and the quadratures extrapolated along their rates and the inputs along their ramps,
 //   over +-eps with eps so small that no state or input moves by more than 1e-7 of itself
 //   (documented in fmu_src/circuit/README.md).
+// - step means (ComponentType::stepMeans): the mass each named output passed over the step,
+//   divided by the step, written only by doStep (never by updateOutputs: they depend on no
+//   input set after the step), the instantaneous value before the first step, output
+//   derivative 0. With CVODES as quadratures beside the component's own, set to zero at each
+//   step's start without a restart (StiffIntegrator::setQuadratures); without ODE states by
+//   adaptive Gauss-Kronrod over the ramp (step_quadrature.hpp).
 // - saveState / loadState: time, states, quadratures and the last step's inputs and input
 //   rates; taking a state restarts CVODES there, so that this instance and one restored from
-//   the state continue bitwise identically (as ExternalGearPump.cpp).
+//   the state continue bitwise identically (as ExternalGearPump.cpp). The step means are
+//   values of the store, which the layer saves; no step needs them.
 #pragma once
 
 #include <memory>
@@ -55,8 +62,18 @@ class ComponentModel final : public fmi2::Model {
   void adopt(std::unique_ptr<CircuitComponent> component);
   std::vector<double> readInputs(const fmi2::ValueStore& values) const;
   std::vector<double> readRates(const fmi2::InputDerivatives& derivatives) const;
-  void writeOutputs(fmi2::ValueStore& values, std::span<const double> x, std::span<const double> q,
-                    std::span<const double> u) const;
+  // Writes the outputs at (x, q, u) and returns them; the step means are left alone.
+  std::vector<double> writeOutputs(fmi2::ValueStore& values, std::span<const double> x, std::span<const double> q,
+                                   std::span<const double> u) const;
+  // The step means: the instantaneous values of y (before the first step), or mass / h.
+  void writeStepMeans(fmi2::ValueStore& values, std::span<const double> y) const;
+  void writeStepMeans(fmi2::ValueStore& values, std::span<const double> mass, double h) const;
+  // The integrator's quadratures at a step's start: the component's, then the step masses (0).
+  std::vector<double> integratorQuadratures() const;
+  // The step masses of a component without ODE states over the ramp from rampTime_ by h.
+  std::vector<double> staticStepMasses(double h) const;
+  // The step-mean outputs at time t within the step: y of (state, NaN quadratures, inputs).
+  void stepMeanRates(double t, std::span<const double> full, std::span<const double> u, std::span<double> out) const;
   void writeCalculatedParameters(fmi2::ValueStore& values, const CircuitComponent& component) const;
   void rampedInputs(double t, std::span<double> u) const;
   void fullState(double t, std::span<const double> y, std::span<double> full) const;
@@ -65,6 +82,8 @@ class ComponentModel final : public fmi2::Model {
   fmi2::ModelContext context_;
   ComponentType type_;
   std::vector<unsigned> inputVrs_, outputVrs_, calculatedVrs_;
+  std::vector<unsigned> stepVrs_;            // "<name>_step" of each ComponentType::stepMeans
+  std::vector<std::size_t> stepOutputs_;     // the index in y of each
   std::unique_ptr<CircuitComponent> component_;
   std::unique_ptr<solvers::StiffIntegrator> integrator_;
   double time_ = 0.0;
@@ -75,7 +94,7 @@ class ComponentModel final : public fmi2::Model {
   std::vector<double> rampStart_, rampRate_;
   double rampTime_ = 0.0;
   std::size_t odeCount_ = 0;  // states integrated by CVODES: the first odeCount_ of x_
-  mutable std::vector<double> scratchInputs_, scratchState_, scratchRates_;
+  mutable std::vector<double> scratchInputs_, scratchState_, scratchRates_, scratchOutputs_, scratchQuadratures_;
 };
 
 }  // namespace gp::circuit

@@ -24,6 +24,8 @@ struct IntegratorOptions {
   std::vector<double> absoluteTolerances;  // one per state; empty = 1e-8 for all
   double quadratureRelativeTolerance = 1e-7;
   double quadratureAbsoluteTolerance = 1e-12;
+  // One per quadrature, when they differ in scale; empty: quadratureAbsoluteTolerance for all.
+  std::vector<double> quadratureAbsoluteTolerances;
   double maximumStep = 0.0;       // 0 = unlimited
   // CVODES' step limit per call. advanceTo() calls CVODES again as long as each call makes
   // progress, so a long interval never fails on this limit; a call without any progress
@@ -107,6 +109,13 @@ class StiffIntegrator {
   // time (where the quadratures are taken as means, say) unless an earlier interpolating
   // call has already stepped past it (then tEnd is interpolated), false interpolates there.
   void advanceTo(double tEnd, bool exactStop);
+  // Sets the quadratures at time() to q and keeps everything else, CVODES' history of the
+  // state included: the quadratures do not enter the state's rates, so shifting their
+  // history by a constant is exact (CVODES' Nordsieck array of a quadrature holds its value
+  // and its scaled derivatives: only the value moves). E.g. integrals over each
+  // communication step from zero without a restart. Their error weights follow the new
+  // values from the next CVODES step on (so the steps may change, the state stays accurate).
+  void setQuadratures(std::span<const double> q);
 
   double time() const;
   std::span<const double> state() const;
