@@ -137,7 +137,7 @@ TEST(HydraulicLineFmu, ContinuesBitwiseAfterARestoredState) {
     for (int k = 20; k < 60; ++k) {
       drive(k);
       line.slave().doStep(k * h, h);
-      for (const char* name : {"a.c", "a.p", "b.c", "b.m_flow", "m"}) seen.push_back(line.get(name));
+      for (const char* name : {"a.c", "a.p", "b.c", "b.m_flow", "b.m_flow_step", "m"}) seen.push_back(line.get(name));
     }
     return seen;
   };
