@@ -9,6 +9,7 @@ add_executable(gp_circuit_tests
   check_valve_test.cpp
   pressure_source_test.cpp
   step_quadrature_test.cpp
+  runtime_step_mean_test.cpp
   step_mean_test.cpp
   step_mean_conservation_test.cpp)
 target_link_libraries(gp_circuit_tests PRIVATE gp_circuit_components GTest::gtest_main)

@@ -317,7 +317,12 @@ void ComponentModel::doStep(ValueStore& values, const fmi2::InputDerivatives& de
     q_.assign(q.begin(), q.begin() + own);
     stepMasses.assign(q.begin() + own, q.end());
   } else if (!stepVrs_.empty()) {
-    stepMasses = staticStepMasses(stepSize);  // before x_ moves: the ramp starts from it
+    try {
+      stepMasses = staticStepMasses(stepSize);  // before x_ moves: the ramp starts from it
+    } catch (const std::runtime_error& e) {
+      throw fmi2::StepDiscarded("the step from t = " + md::formatReal(currentTime) + " s by " +
+                                md::formatReal(stepSize) + " s (state before the step kept): " + e.what());
+    }
   }
   // The input integrals at the end (from x_ at the start), then the ODE states.
   std::vector<double> next(x_.size());
