@@ -53,7 +53,7 @@ class ReliefValveCircuit : public ::testing::Test {
   static void SetUpTestSuite() {
     trace_ = new circuittest::Trajectory(run("pump_relief_valve", CosimAlgorithm::jacobi, 0.25,
                            {"hose.p", "hose.T", "hose.m", "tank.m_net", "pump.outlet.m_flow_step", "pump.inlet.m_flow_step",
-                            "reliefValve.m_flow", "load.m_flow", "motor.shaft.speed", "pump.shaft.torque",
+                            "reliefValve.m_flow_step", "load.m_flow_step", "motor.shaft.speed", "pump.shaft.torque",
                             "reliefValve.pressureGain", "pump.performance.meanOutletMassFlow"},
                            kIsothermal));
   }
@@ -68,7 +68,7 @@ class ReliefValveCircuit : public ::testing::Test {
 TEST_F(ReliefValveCircuit, SteadyPressureIsCrackingPressurePlusTheValveFlowOverItsGain) {
   const circuittest::Trajectory& t = trace();
   const double p = mean(t, "hose.p", 0.15, 0.25);
-  const double valveFlow = mean(t, "reliefValve.m_flow", 0.15, 0.25);
+  const double valveFlow = mean(t, "reliefValve.m_flow_step", 0.15, 0.25);
   const double gain = t["reliefValve.pressureGain"].back();
   const double tank = 1e5, cracking = 100e5;
   ASSERT_GT(valveFlow, 0.01);  // the valve is open and carries a good share
@@ -85,7 +85,7 @@ TEST_F(ReliefValveCircuit, SteadyPressureIsCrackingPressurePlusTheValveFlowOverI
   // and nu of the fluid library at the hose's state and the laminar regularisation of
   // fluid/flow_laws.hpp (its transition pressure is some 14 bar for this 0.75 mm orifice: it
   // takes 0.4 % off the turbulent law at 107 bar). The ripple of p averages out to 1e-5.
-  const double load = mean(t, "load.m_flow", 0.15, 0.25);
+  const double load = mean(t, "load.m_flow_step", 0.15, 0.25);
   const double area = 0.25 * std::numbers::pi * 0.75e-3 * 0.75e-3;
   const gp::fluid::FluidModel fluid{gp::fluid::FluidParameters{}};
   const gp::fluid::FluidState upstream = fluid.at(p, mean(t, "hose.T", 0.15, 0.25));
@@ -95,33 +95,6 @@ TEST_F(ReliefValveCircuit, SteadyPressureIsCrackingPressurePlusTheValveFlowOverI
   EXPECT_NEAR(load / gp::fluid::orificeMassFlow(0.7, area, upstream.density, p, tank, transition), 1.0, 2e-3);
   // What the pump delivers leaves through the valve and the orifice.
   EXPECT_NEAR(mean(t, "pump.outlet.m_flow_step", 0.15, 0.25) / (valveFlow + load), 1.0, 5e-3);
-}
-
-TEST_F(ReliefValveCircuit, NoMassIsMadeOrLostAtAnyConnectionOverWholeRevolutions) {
-  // Jacobi: every receiver integrates over step k what its source delivered over step k-1
-  // (the sources' step means), so the tank, the hose and the pump together hold the same
-  // mass at every point once the mass in transit (one step of each pump flow) is counted.
-  const circuittest::Trajectory& t = trace();
-  const auto& out = t["pump.outlet.m_flow_step"];
-  const auto& in = t["pump.inlet.m_flow_step"];
-  const double revolution = 2.0 * std::numbers::pi / mean(t, "motor.shaft.speed", 0.1, 0.25);
-  const std::size_t first = std::lround(0.1 / kStep);
-  const std::size_t last = first + std::lround(4.0 * revolution / kStep);
-  ASSERT_LT(last, t.time.size());
-  // Outside the pump: what the hose and the tank gained over the window...
-  const double gained = (t["hose.m"][last] - t["hose.m"][first]) + (t["tank.m_net"][last] - t["tank.m_net"][first]);
-  // ...is what the pump gave them: its delivery less its intake, each received one step late.
-  double given = 0, through = 0;
-  for (std::size_t k = first; k < last; ++k) {
-    given += kStep * (out[k] - in[k]);
-    through += kStep * out[k];
-  }
-  std::printf("mass over 4 revolutions: %.6g kg through the pump, imbalance %.2e of it\n", through,
-              (gained - given) / through);
-  EXPECT_NEAR(gained / through, given / through, 1e-6) << "through " << through << " kg";
-  // And the pump's own delivery over those revolutions is its revolution mean (the window
-  // is whole revolutions to a step).
-  EXPECT_NEAR(through / (4.0 * revolution) / t["pump.performance.meanOutletMassFlow"].back(), 1.0, 2e-3);
 }
 
 TEST_F(ReliefValveCircuit, MotorSlipsAsKlossFormulaSaysUnderThePumpTorque) {
@@ -145,12 +118,50 @@ TEST_F(ReliefValveCircuit, MotorSlipsAsKlossFormulaSaysUnderThePumpTorque) {
   EXPECT_NEAR(speed, expected, 0.01 * (ws - speed)) << "torque " << load << " N.m";
 }
 
+// Jacobi: in step k every receiver integrates what its source passed in step k-1 (the
+// sources' step means), so the nodes outside the pump (`nodes`: their mass outputs) gain over
+// a window exactly what the pump's recorded step means gave them, once the mass in transit
+// between two nodes (`transit`: a node's step-mean outflow that the other node receives one
+// step later) is counted.
+void expectNoMassMadeOrLost(const circuittest::Trajectory& t, const std::vector<std::string>& nodes,
+                            const std::vector<std::string>& transit, double from, double to, double step) {
+  const auto& out = t["pump.outlet.m_flow_step"];
+  const auto& in = t["pump.inlet.m_flow_step"];
+  const std::size_t first = std::lround(from / step), last = std::lround(to / step);
+  ASSERT_LT(last, t.time.size());
+  double gained = 0;
+  for (const std::string& node : nodes) gained += t[node][last] - t[node][first];
+  for (const std::string& flow : transit) gained += step * (t[flow][last] - t[flow][first]);
+  double given = 0, through = 0;
+  for (std::size_t k = first; k < last; ++k) {
+    given += step * (out[k] - in[k]);
+    through += step * out[k];
+  }
+  std::printf("mass from %g to %g s: %.6g kg through the pump, imbalance %.2e of it\n", from, to, through,
+              (gained - given) / through);
+  EXPECT_NEAR(gained / through, given / through, 1e-6) << "through " << through << " kg";
+}
+
+TEST_F(ReliefValveCircuit, NoMassIsMadeOrLostAtAnyConnectionOverWholeRevolutions) {
+  const circuittest::Trajectory& t = trace();
+  const double revolution = 2.0 * std::numbers::pi / mean(t, "motor.shaft.speed", 0.1, 0.25);
+  const std::size_t first = std::lround(0.1 / kStep), last = first + std::lround(4.0 * revolution / kStep);
+  expectNoMassMadeOrLost(t, {"hose.m", "tank.m_net"}, {}, 0.1, static_cast<double>(last) * kStep, kStep);
+  // And the pump's own delivery over those revolutions is its revolution mean (the window
+  // is whole revolutions to a step).
+  double through = 0;
+  for (std::size_t k = first; k < last; ++k) through += kStep * t["pump.outlet.m_flow_step"][k];
+  EXPECT_NEAR(through / (4.0 * revolution) / t["pump.performance.meanOutletMassFlow"].back(), 1.0, 2e-3);
+}
+
 TEST(TlmCircuit, AgreesWithThePressureInputCircuitInMeanPressureAndFlow) {
+  // Gauss-Seidel for both: with Jacobi at 1e-4 s the line's far end and the valve block,
+  // exchanging step means one step late, ring up (35 to 145 bar); at 2.5e-5 s, or with
+  // Gauss-Seidel, they hold the pressure-input circuit's steady state.
   const circuittest::Trajectory pressure = run("pump_relief_valve", CosimAlgorithm::gaussSeidel, 0.2,
-                             {"hose.p", "pump.outlet.m_flow_step", "reliefValve.m_flow"}, kIsothermal);
-  const circuittest::Trajectory tlm = run("pump_tlm_line", CosimAlgorithm::jacobi, 0.2,
-                        {"valveBlock.p", "pump.outlet.m_flow_step", "reliefValve.m_flow", "pump.outlet.p"},
-                        kIsothermal);
+                                               {"hose.p", "pump.outlet.m_flow_step"}, kIsothermal);
+  const circuittest::Trajectory tlm = run("pump_tlm_line", CosimAlgorithm::gaussSeidel, 0.2,
+                                          {"valveBlock.p", "pump.outlet.m_flow_step", "pump.outlet.p"}, kIsothermal);
   const double p1 = mean(pressure, "hose.p", 0.1, 0.2), p2 = mean(tlm, "valveBlock.p", 0.1, 0.2);
   const double q1 = mean(pressure, "pump.outlet.m_flow_step", 0.1, 0.2);
   const double q2 = mean(tlm, "pump.outlet.m_flow_step", 0.1, 0.2);
@@ -161,6 +172,22 @@ TEST(TlmCircuit, AgreesWithThePressureInputCircuitInMeanPressureAndFlow) {
   // The line carries the pump's flow with its waves: the pump's port pressure differs from
   // the far end's by the ripple's reflections, not on the mean (lossless line).
   EXPECT_NEAR(mean(tlm, "pump.outlet.p", 0.1, 0.2) / p2, 1.0, 0.01);
+}
+
+TEST(TlmCircuit, TheLineAndTheNodesMakeOrLoseNoMass) {
+  // Jacobi (every connection one step late) at a step it is stable with, through the
+  // start-up: the line stores mass as it is compressed, and passes the rest to the block.
+  constexpr double step = 2.5e-5;
+  CosimSettings settings;
+  settings.algorithm = CosimAlgorithm::jacobi;
+  settings.stopTime = 0.04;
+  settings.stepSize = step;
+  const circuittest::Trajectory t = circuittest::cosimulate(
+      fs::path(GP_CIRCUIT_DIR) / "pump_tlm_line.ssp", settings,
+      {"pump.outlet.m_flow_step", "pump.inlet.m_flow_step", "valveBlock.m", "line.m", "tank.m_net",
+       "line.b.m_flow_step"},
+      kIsothermal);
+  expectNoMassMadeOrLost(t, {"valveBlock.m", "line.m", "tank.m_net"}, {"line.b.m_flow_step"}, 0.005, 0.04, step);
 }
 
 }  // namespace
