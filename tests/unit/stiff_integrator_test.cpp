@@ -78,7 +78,9 @@ TEST(StiffIntegrator, QuadraturesSetToZeroMidwayIntegrateFromThere) {
       integrator.advanceTo(t);
       EXPECT_NEAR(integrator.state()[0] / std::exp(-t), 1.0, 1e-8) << t << " exact " << exact;
       EXPECT_NEAR(integrator.quadratures()[1] / (1.0 - std::exp(-t)), 1.0, 1e-8) << t;
-      if (t > 1.0) EXPECT_NEAR(integrator.quadratures()[0] / (std::exp(1.0 - t) - std::exp(-t)), 1.0, 1e-8) << t;
+      if (t > 1.0) {
+        EXPECT_NEAR(integrator.quadratures()[0] / (std::exp(1.0 - t) - std::exp(-t)), 1.0, 1e-8) << t;
+      }
       const std::vector<double> q{0.0, integrator.quadratures()[1]};
       integrator.setQuadratures(q);
       EXPECT_EQ(integrator.quadratures()[0], 0.0);

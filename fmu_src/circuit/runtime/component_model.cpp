@@ -197,7 +197,13 @@ void ComponentModel::fullState(double t, std::span<const double> y, std::span<do
   static constexpr double kNodes[3] = {0.5 - kNode, 0.5, 0.5 + kNode};
   static constexpr double kWeights[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
   const double h = t - rampTime_;
-  std::vector<double> u(rampStart_.size()), rate(k), sum(k, 0.0);
+  // Scratch sized once (no allocation in the right-hand side).
+  std::vector<double>& u = integralInputs_;
+  std::vector<double>& rate = integralRates_;
+  std::vector<double>& sum = integralSums_;
+  u.resize(rampStart_.size());
+  rate.resize(k);
+  sum.assign(k, 0.0);
   for (int j = 0; j < 3; ++j) {
     const double s = kNodes[j] * h;
     for (std::size_t i = 0; i < u.size(); ++i) u[i] = rampStart_[i] + rampRate_[i] * s;

@@ -95,6 +95,7 @@ class ComponentModel final : public fmi2::Model {
   double rampTime_ = 0.0;
   std::size_t odeCount_ = 0;  // states integrated by CVODES: the first odeCount_ of x_
   mutable std::vector<double> scratchInputs_, scratchState_, scratchRates_, scratchOutputs_, scratchQuadratures_;
+  mutable std::vector<double> integralInputs_, integralRates_, integralSums_;  // fullState's scratch
 };
 
 }  // namespace gp::circuit
