@@ -188,8 +188,10 @@ void FluidNetwork::evaluate(double shaftAngle, const PumpInputs& lineInputs, std
   out = NetworkFlows{};
   updateSamples(shaftAngle);
   updateStates(y, lineInputs.inletTemperature, balances);
-  // From here on every part sees the port pressures (the line pressures of TLM ports).
-  const PumpInputs in = portInputs(lineInputs, y);
+  // From here on every part sees the port pressures (the line pressures of TLM ports; the
+  // inputs themselves, not a copy, for ports at imposed pressures).
+  PumpInputs resolved;
+  const PumpInputs& in = lineInputs.transmissionLines() ? (resolved = portInputs(lineInputs, y)) : lineInputs;
   out.inletPortPressure = in.inletPressure;
   out.outletPortPressure = in.outletPressure;
   updateLineStates(in);
