@@ -309,9 +309,12 @@ class ExternalGearPumpModel final : public fmi2::Model {
     unsigned flags = 0;
     for (int k = 0; k < L.volumeCount(); ++k) flags |= fluid.rangeFlagsAt(pump_->pressure(k), pump_->temperature(k));
     const pump::PumpInputs u = readInputs(values);
-    const pump::NetworkFlows f = pump_->flows(u);  // the port pressures (TLM: c + Zc m)
-    flags |= fluid.rangeFlagsAt(f.inletPortPressure, u.inletTemperature);
-    flags |= fluid.rangeFlagsAt(f.outletPortPressure, u.outletTemperature);
+    // The port pressures: the inputs, or at the ends of transmission lines c + Zc m (the port
+    // solve alone, not a network evaluation).
+    const pump::PumpInputs ports =
+        u.transmissionLines() ? pump_->portInputs({pump_->time(), pump_->shaftAngle(), u}, pump_->state()) : u;
+    flags |= fluid.rangeFlagsAt(ports.inletPressure, u.inletTemperature);
+    flags |= fluid.rangeFlagsAt(ports.outletPressure, u.outletTemperature);
     const unsigned fresh = flags & ~warnedRangeFlags_;
     if (fresh == 0) return;
     warnedRangeFlags_ |= fresh;
